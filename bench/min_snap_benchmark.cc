@@ -62,6 +62,7 @@ void BM_KktSolve(benchmark::State& state) {
       state.SkipWithError(solution.message.c_str());
       break;
     }
+    state.counters["refinement_steps"] = solution.iterations;
   }
   state.SetComplexityN(state.range(0));
 }

@@ -7,6 +7,8 @@
 
 #include <umfpack.h>
 
+#include "solvers/qp/quasidefinite_ldl.h"
+
 namespace trajlab {
 
 bool KktSolverOptions::IsValid(std::string* why) const {
@@ -156,6 +158,44 @@ class UmfpackLu {
   const double* values_ = nullptr;
 };
 
+// The regularised K̂ + diag(+δI, −δI), quasi-definite when P ⪰ 0 (so LDLᵀ exists for
+// the AMD ordering, which keeps the band of trajectory KKT systems: linear time where the LU's
+// column ordering fills in superlinearly). Used as the first, fast attempt; its solutions are
+// refined against the exact K, which converges when δ is small against K̂'s conditioning.
+class RegularizedLdl {
+ public:
+  // K̂'s upper triangle (K is stored in full with sorted rows) plus ±δ on the diagonal.
+  bool Factorize(const SparseMatrix& K, const std::vector<double>& values, int n,
+                 double delta) {
+    const int size = static_cast<int>(K.rows());
+    colptr_.assign(1, 0);
+    rowind_.clear();
+    upper_values_.clear();
+    for (int c = 0; c < size; ++c) {
+      for (int p = K.outerIndexPtr()[c]; p < K.outerIndexPtr()[c + 1]; ++p) {
+        const int r = K.innerIndexPtr()[p];
+        if (r > c) break;
+        rowind_.push_back(r);
+        upper_values_.push_back(values[p] + (r == c ? (c < n ? delta : -delta) : 0.0));
+      }
+      colptr_.push_back(static_cast<int>(rowind_.size()));
+    }
+    std::string error;
+    return ldl_.Analyze(size, colptr_.data(), rowind_.data(), &error) &&
+           ldl_.Factorize(upper_values_.data(), &error) && ldl_.PositivePivots() == n;
+  }
+  int Solve(const double* b, double* x) const {
+    std::copy(b, b + ldl_.size(), x);
+    ldl_.Solve(x);
+    return 0;
+  }
+
+ private:
+  std::vector<int> colptr_, rowind_;
+  std::vector<double> upper_values_;
+  mutable QuasiDefiniteLdl ldl_;  // Solve uses its workspace; one object per call
+};
+
 struct Refinement {
   std::vector<long double> z;  // the iterate with the smallest residual
   bool converged = false;
@@ -168,8 +208,9 @@ struct Refinement {
 // (equilibrated, possibly regularised) matrix and the residual of the ORIGINAL K accumulated
 // in long double, z kept in long double. The fixed point is the solution of the given system
 // whenever F contracts the error, however ill-conditioned K is in double precision.
+template <typename Factorization>
 Refinement Refine(const SparseMatrix& K, const std::vector<long double>& rhs,
-                  const std::vector<double>& scale, const UmfpackLu& lu,
+                  const std::vector<double>& scale, const Factorization& lu,
                   const KktSolverOptions& options) {
   const int size = static_cast<int>(K.rows());
   Refinement out;
@@ -254,11 +295,19 @@ QpSolution KktSolver::DoSolve(const QpProblem& problem, const QpSettings& settin
   for (int i = 0; i < n; ++i) rhs[i] = -static_cast<long double>(problem.q[i]);
   for (int r = 0; r < m; ++r) rhs[n + r] = problem.u[rows[r]];
 
-  // 1. The exact K. 2. If it is singular or the refinement does not converge: the
-  // regularised K + diag(+δI, −δI), still refined against the exact K (this converges on
-  // consistent singular systems, e.g. repeated constraints).
+  // 0. The regularised quasi-definite LDLᵀ (fast, banded), refined against the exact K.
+  // 1. The exact K by LU. 2. If it is singular or the refinement does not converge: the
+  // regularised K + diag(+δI, −δI) by LU, still refined against the exact K (this converges
+  // on consistent singular systems, e.g. repeated constraints).
   Refinement best;
   int factorizations = 0;
+  {
+    RegularizedLdl ldl;
+    if (ldl.Factorize(K, scaled, n, options_.regularization)) {
+      ++factorizations;
+      best = Refine(K, rhs, scale, ldl, options_);
+    }
+  }
   for (int attempt = 0; attempt < 2 && !best.converged; ++attempt) {
     std::vector<double> values = scaled;
     if (attempt == 1) {

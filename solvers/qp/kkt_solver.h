@@ -7,9 +7,11 @@
 // indefinite and, for trajectory problems, badly scaled and ill-conditioned (a minimum-snap
 // Hessian spans T^-7 over the segments; high monomial degrees are Hilbert-like), so:
 //  1. Ruiz equilibration K̂ = S K S (S diagonal, every row's largest entry → 1);
-//  2. UMFPACK's sparse LU of K̂ with threshold partial pivoting (robust for indefinite K;
-//     a regularised quasi-definite LDLᵀ was tried and could not both stay stable and
-//     converge on the 0.1–100 s stress problems, cond(K̂) ≈ 1e8–1e9);
+//  2. first, the regularised K̂ + diag(+δI, −δI) (quasi-definite for P ⪰ 0) by sparse LDLᵀ
+//     with AMD ordering: it keeps the band of trajectory KKT systems (linear time) and, refined
+//     as in 3., converges on well-conditioned problems; when it does not (the 0.1–100 s stress
+//     problems, cond(K̂) ≈ 1e8–1e9), UMFPACK's sparse LU of the exact K̂ with threshold
+//     partial pivoting (robust for indefinite K, but its column ordering fills in);
 //  3. mixed-precision iterative refinement: the residual b − Kz of the ORIGINAL K is
 //     accumulated in long double and z kept in long double, so the result is the solution
 //     of the given system to double precision as long as the factorisation contracts the
