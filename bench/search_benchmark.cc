@@ -5,8 +5,8 @@
 // Each benchmark runs a fixed set of scenarios per iteration: the last buckets of the
 // .scen file (the longest queries), one search instance reused across queries as a planner
 // would. Counters: query_time (seconds per query), expansions/s, expansions/query.
-// BM_JpsFirstQuery measures what the first query on a new map pays once (padded grid copy
-// and node arrays).
+// BM_JpsFirstQuery measures what the first query on a new map pays once (padded grid copy,
+// jump bit tables, and the pages of the node table that the query touches).
 //
 //   search_benchmark --benchmark_min_time=0.5
 #include <cstdio>

@@ -17,6 +17,7 @@ add_library(trajlab_frontends STATIC
   search/astar.cc
   search/dijkstra.cc
   search/jps.cc
+  search/jump_stops.cc
   search/theta_star.cc
   search/line_of_sight.cc
   search/path_simplifier.cc

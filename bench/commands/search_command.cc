@@ -11,6 +11,7 @@
 
 #include "bench/commands/arg_parsing.h"
 #include "core/inflation.h"
+#include "core/stopwatch.h"
 #include "core/map_io/load_map.h"
 #include "core/map_io/movingai_map.h"
 #include "frontends/search/search_registry.h"
@@ -93,6 +94,7 @@ std::unique_ptr<PathSearch> CreateSearch(const std::string& name, int connectivi
 }  // namespace
 
 int RunSearchCommand(const SearchArgs& args, std::ostream& out, std::ostream& err) {
+  const Stopwatch total;  // the command's work: map load, inflation, search, simplification
   std::unique_ptr<PathSearch> search = CreateSearch(args.search, args.connectivity, err);
   if (search == nullptr) return kExitBadInput;
   if (!PathSimplifierRegistry().Contains(args.simplifier)) {
@@ -138,12 +140,16 @@ int RunSearchCommand(const SearchArgs& args, std::ostream& out, std::ostream& er
     }
   }
 
+  // time = the Search() call alone (wall): validation, the first use's per-map preparation
+  // (padded grid, jump tables), the search, path extraction. total = everything above
+  // from reading the map on (not process start-up).
   char line[256];
   std::snprintf(line, sizeof(line),
                 "status: %s, length: %.6g m, cells: %zu, waypoints: %zu, expansions: %zu, "
-                "time: %.3f ms",
+                "time: %.3f ms, total: %.3f ms",
                 ToString(result.status), result.length, result.cells.size(),
-                sparse.waypoints.size(), result.expansions, result.time_s * 1e3);
+                sparse.waypoints.size(), result.expansions, result.time_s * 1e3,
+                total.Seconds() * 1e3);
   out << line << "\n";
   if (result.status != Status::kSuccess) err << "error: " << result.message << "\n";
 
@@ -162,6 +168,7 @@ int RunSearchCommand(const SearchArgs& args, std::ostream& out, std::ostream& er
     json["length"] = result.length;
     json["expansions"] = result.expansions;
     json["time_s"] = result.time_s;
+    json["total_time_s"] = total.Seconds();
     nlohmann::json cells = nlohmann::json::array();
     for (const Cell& c : result.cells) cells.push_back(CellJson(c));
     json["cells"] = cells;

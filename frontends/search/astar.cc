@@ -7,7 +7,7 @@ namespace {
 // Returns the number of expansions; the goal is reached when nodes[goal] is closed.
 template <bool kEight, bool kHeuristic>
 std::size_t BestFirst(const SearchGrid& grid, std::int32_t start, std::int32_t goal,
-                      NodeTable<std::uint64_t>& nodes, OpenList<GridKey, std::uint64_t>& open) {
+                      NodeTable<std::uint64_t>& nodes, OpenList<GridEntry, std::uint64_t>& open) {
   const std::uint8_t* free = grid.free_data();
   const std::array<std::int32_t, 8>& offset = grid.offsets();
   const int stride = grid.stride();
@@ -22,7 +22,7 @@ std::size_t BestFirst(const SearchGrid& grid, std::int32_t start, std::int32_t g
   SearchNode<std::uint64_t>& first = nodes.Touch(start);
   first.g = 0;
   first.parent = -1;
-  open.Push(start, MakeGridKey(0, heuristic(grid.PaddedX(start), grid.PaddedY(start))));
+  open.Push(GridEntry(start, 0, heuristic(grid.PaddedX(start), grid.PaddedY(start))));
 
   std::size_t expansions = 0;
   while (!open.empty()) {
@@ -39,16 +39,16 @@ std::size_t BestFirst(const SearchGrid& grid, std::int32_t start, std::int32_t g
         SearchNode<std::uint64_t>& node = nodes.Touch(next);
         node.g = next_g;
         node.parent = id;
-        open.Push(next, MakeGridKey(next_g, heuristic(x + SearchGrid::kDx[k],
-                                                      y + SearchGrid::kDy[k])));
+        open.Push(GridEntry(next, next_g,
+                                heuristic(x + SearchGrid::kDx[k], y + SearchGrid::kDy[k])));
         return;
       }
       SearchNode<std::uint64_t>& node = nodes[next];
       if (node.heap_pos == kClosed || next_g >= node.g) return;
       node.g = next_g;
       node.parent = id;
-      open.Decrease(next, MakeGridKey(next_g, heuristic(x + SearchGrid::kDx[k],
-                                                        y + SearchGrid::kDy[k])));
+      open.Decrease(GridEntry(next, next_g,
+                                  heuristic(x + SearchGrid::kDx[k], y + SearchGrid::kDy[k])));
     };
 
     bool cardinal_free[4];

@@ -20,7 +20,7 @@ namespace trajlab {
 struct GridSearchScratch {
   SearchGrid grid;
   NodeTable<std::uint64_t> nodes;
-  OpenList<GridKey, std::uint64_t> open;
+  OpenList<GridEntry, std::uint64_t> open;
   std::vector<std::int32_t> ids;  // path ids while tracing
 };
 

@@ -7,26 +7,41 @@ namespace {
 // Direction indices follow SearchGrid: 0..3 cardinal (E, N, W, S), 4 + i the diagonal
 // between cardinals i and (i + 1) % 4.
 constexpr int kNoDirection = -1;
+// heap_pos of a node generated with f equal to the minimum of the open list: it waits on
+// the `ready` stack instead of the heap (its g is already optimal, the heuristic being
+// consistent), so it costs no heap push and pop.
+constexpr std::int32_t kReady = -2;
 
 class Jumper {
  public:
-  Jumper(const SearchGrid& grid, std::int32_t goal)
-      : free_(grid.free_data()), offset_(grid.offsets()), goal_(goal) {}
+  Jumper(const SearchGrid& grid, const JumpStops& stops, std::int32_t goal)
+      : free_(grid.free_data()),
+        offset_(grid.offsets()),
+        stops_(stops),
+        goal_(goal),
+        goal_x_(grid.PaddedX(goal)),
+        goal_y_(grid.PaddedY(goal)) {}
 
-  // Scans from `id` along cardinal c; returns the first jump point (a cell with a forced
-  // neighbour, or the goal) and its distance in steps, or -1 when an obstacle ends the run.
-  std::int32_t Jump(std::int32_t id, int c, int* steps) const {
-    const std::int32_t step = offset_[c];
-    const std::int32_t side = offset_[(c + 1) & 3];
-    int n = 0;
-    for (;;) {
-      id += step;
-      ++n;
-      if (free_[id] == 0) return -1;
-      if (id == goal_ || Forced(id, step, side) || Forced(id, step, -side)) break;
+  // Jumps from `id` (padded (x, y)) along cardinal c; returns the first jump point (a cell
+  // with a forced neighbour, or the goal) and its distance in steps, or -1 when an obstacle
+  // ends the run first. One bit scan finds the first stop cell (jump_stops.h).
+  std::int32_t Jump(std::int32_t id, int x, int y, int c, int* steps) const {
+    const bool horizontal = (c & 1) == 0;
+    const int from = horizontal ? x : y;
+    const int stop = stops_.FirstStop(c, x, y);
+    const int n = c < 2 ? stop - from : from - stop;
+    if (horizontal ? y == goal_y_ : x == goal_x_) {  // the goal on this line, before the stop
+      const int ahead = c < 2 ? (horizontal ? goal_x_ : goal_y_) - from
+                              : from - (horizontal ? goal_x_ : goal_y_);
+      if (ahead > 0 && ahead <= n) {
+        *steps = ahead;
+        return goal_;
+      }
     }
+    const std::int32_t at = id + n * offset_[c];
+    if (free_[at] == 0) return -1;
     *steps = n;
-    return id;
+    return at;
   }
 
   // A forced neighbour on side `side` of n reached by `step`: n+side is free, n−step+side
@@ -38,7 +53,10 @@ class Jumper {
  private:
   const std::uint8_t* free_;
   const std::array<std::int32_t, 8>& offset_;
+  const JumpStops& stops_;
   std::int32_t goal_;
+  int goal_x_;
+  int goal_y_;
 };
 
 // What a node's `aux` field records about the jump that reached it: the direction of
@@ -65,10 +83,11 @@ inline Arrival DecodeArrival(std::int32_t aux) {
 // its two straight components}, which is what the sweep generates, so the search graph is
 // JPS's with the diagonal nodes contracted away and lengths stay optimal. Only the start
 // and straight-arrived jump points are expanded.
-std::size_t JumpSearch(const SearchGrid& grid, std::int32_t start, std::int32_t goal,
-                       NodeTable<std::uint64_t>& nodes,
-                       OpenList<GridKey, std::uint64_t>& open) {
-  const Jumper jumper(grid, goal);
+std::size_t JumpSearch(const SearchGrid& grid, const JumpStops& stops, std::int32_t start,
+                       std::int32_t goal, NodeTable<std::uint64_t>& nodes,
+                       OpenList<GridEntry, std::uint64_t>& open,
+                       std::vector<std::int32_t>& ready) {
+  const Jumper jumper(grid, stops, goal);
   const std::uint8_t* free = grid.free_data();
   const std::array<std::int32_t, 8>& offset = grid.offsets();
   const int stride = grid.stride();
@@ -81,30 +100,38 @@ std::size_t JumpSearch(const SearchGrid& grid, std::int32_t start, std::int32_t 
   first.g = 0;
   first.parent = -1;
   first.aux = kNoDirection;
-  open.Push(start, MakeGridKey(0, GridDistance(grid.PaddedX(start) - goal_x,
-                                               grid.PaddedY(start) - goal_y, true)));
+  open.Push(GridEntry(start, 0, GridDistance(grid.PaddedX(start) - goal_x,
+                                                 grid.PaddedY(start) - goal_y, true)));
 
   std::int32_t parent = -1;
+  std::uint64_t parent_f = 0;
+  ready.clear();
   const auto relax = [&](std::int32_t next, std::uint64_t next_g, int nx, int ny,
                          std::int32_t aux) {
     const bool seen = nodes.Seen(next);
-    if (seen && (nodes[next].heap_pos == kClosed || next_g >= nodes[next].g)) return;
+    // Closed and ready nodes (heap_pos < 0) already have their optimal g.
+    if (seen && (nodes[next].heap_pos < 0 || next_g >= nodes[next].g)) return;
     SearchNode<std::uint64_t>& node = nodes.Touch(next);
     node.g = next_g;
     node.parent = parent;
     node.aux = aux;
-    const GridKey key = MakeGridKey(next_g, GridDistance(nx - goal_x, ny - goal_y, true));
+    const GridEntry entry =
+        GridEntry(next, next_g, GridDistance(nx - goal_x, ny - goal_y, true));
     if (seen) {
-      open.Decrease(next, key);
+      open.Decrease(entry);
+    } else if (entry.f() == parent_f) {
+      // f equals the open list's minimum: expandable now, so it skips the heap.
+      node.heap_pos = kReady;
+      ready.push_back(next);
     } else {
-      open.Push(next, key);
+      open.Push(entry);
     }
   };
   // Straight jump from `from` (at g, padded (x, y)) along cardinal c.
   const auto straight = [&](std::int32_t from, std::uint64_t g, int x, int y, int c,
                             std::int32_t aux_high) {
     int steps = 0;
-    const std::int32_t next = jumper.Jump(from, c, &steps);
+    const std::int32_t next = jumper.Jump(from, x, y, c, &steps);
     if (next < 0) return;
     relax(next, g + static_cast<std::uint64_t>(steps) * kCardinalCost,
           x + steps * SearchGrid::kDx[c], y + steps * SearchGrid::kDy[c], c | aux_high);
@@ -135,14 +162,22 @@ std::size_t JumpSearch(const SearchGrid& grid, std::int32_t start, std::int32_t 
   };
 
   std::size_t expansions = 0;
-  while (!open.empty()) {
-    const std::int32_t id = open.Pop();
+  while (!ready.empty() || !open.empty()) {
+    std::int32_t id;
+    if (!ready.empty()) {
+      id = ready.back();
+      ready.pop_back();
+      nodes[id].heap_pos = kClosed;
+    } else {
+      id = open.Pop();
+    }
     if (id == goal) break;
     ++expansions;
     parent = id;
     const std::uint64_t g = nodes[id].g;
     const int x = id % stride;
     const int y = id / stride;
+    parent_f = g + GridDistance(x - goal_x, y - goal_y, true);
     if (nodes[id].aux == kNoDirection) {
       for (int c = 0; c < 4; ++c) straight(id, g, x, y, c, 0);
       for (int i = 0; i < 4; ++i) sweep(id, g, x, y, i);
@@ -176,9 +211,11 @@ SearchResult JumpPointSearch::DoSearch(const GridMap& map, Cell start, Cell goal
   }
   SearchGrid& grid = scratch_.grid;
   grid.Prepare(map);
+  stops_.Prepare(grid);
   const std::int32_t from = grid.Id(start);
   const std::int32_t to = grid.Id(goal);
-  result.expansions = JumpSearch(grid, from, to, scratch_.nodes, scratch_.open);
+  result.expansions =
+      JumpSearch(grid, stops_, from, to, scratch_.nodes, scratch_.open, ready_);
   if (!scratch_.nodes.Seen(to) || scratch_.nodes[to].heap_pos != kClosed) {
     result.status = Status::kInfeasible;
     result.message = "no path: the goal " + DescribeCell(map, goal) +

@@ -12,20 +12,23 @@
 //    along dy finds a jump point. Without corner cutting a diagonal move has no forced
 //    neighbours. Successors: the diagonal and its two straight components.
 //  - The goal is a jump point; the start expands all 8 directions.
-// Intermediate diagonal jump points are contracted away (Harabor & Grastien 2014): a
-// diagonal sweep runs to its end and each straight jump point found from one of its cells
-// becomes a direct successor, so only the start and straight-arrived jump points are ever
-// expanded. Scans walk the padded byte grid (no per-map preprocessing: a jump table of the
-// JPS+ kind measured no faster here, at 32 bytes a cell).
+// Intermediate diagonal jump points are contracted away: a diagonal sweep runs to its end
+// and each straight jump point found from one of its cells becomes a direct successor, so
+// only the start and straight-arrived jump points are expanded. Straight jumps scan 64
+// cells a step on per-map bit tables of "stop here" cells (jump_stops.h), built once per
+// map, never per query. Successors whose f equals the expanded node's skip the heap.
 // For 4-connectivity the pruning rules differ; this implementation falls back to astar's
 // best-first loop there (same results as astar, same speed).
 //
 // SearchResult::cells is the dense path (each jump segment expanded into its cells).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "frontends/search/astar.h"
+#include "frontends/search/jump_stops.h"
 #include "frontends/search/path_search.h"
 
 namespace trajlab {
@@ -40,6 +43,8 @@ class JumpPointSearch : public PathSearch {
 
  private:
   mutable GridSearchScratch scratch_;
+  mutable JumpStops stops_;  // per-map straight-jump bit tables, rebuilt with the grid
+  mutable std::vector<std::int32_t> ready_;  // nodes to expand before the heap's minimum
 };
 
 }  // namespace trajlab

@@ -21,6 +21,7 @@ bool SearchGrid::Prepare(const GridMap& map) {
     for (int x = 0; x < width_; ++x) out[x] = row[x] == Occupancy::kFree ? 1 : 0;
   }
   for (int k = 0; k < 8; ++k) offsets_[k] = kDx[k] + kDy[k] * stride_;
+  ++version_;
   return true;
 }
 

@@ -25,6 +25,9 @@ class SearchGrid {
  public:
   // Returns true when it rebuilt (the map differs from the previous one).
   bool Prepare(const GridMap& map);
+  // Changes at every rebuild: per-map tables derived from this grid (jps) keep the version
+  // they were built from, so a rebuild through any caller is noticed.
+  std::uint64_t version() const { return version_; }
 
   int width() const { return width_; }    // of the map, cells
   int height() const { return height_; }
@@ -53,6 +56,7 @@ class SearchGrid {
   std::vector<Occupancy> source_;   // the map's cells this grid was built from
   std::vector<std::uint8_t> free_;  // 1 = free, 0 = blocked or border; (width+1)·(height+2)
   std::array<std::int32_t, 8> offsets_{};
+  std::uint64_t version_ = 0;
 };
 
 // Octile (8-connected) or Manhattan (4-connected) distance in integer cost units between

@@ -30,8 +30,8 @@ SearchResult ThetaStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal
   SearchNode<double>& first = nodes_.Touch(from);
   first.g = 0.0;
   first.parent = -1;
-  open_.Push(from, Key{distance(start.x - goal.x, start.y - goal.y),
-                       distance(start.x - goal.x, start.y - goal.y)});
+  open_.Push(Entry{distance(start.x - goal.x, start.y - goal.y),
+                   distance(start.x - goal.x, start.y - goal.y), from});
 
   SearchResult result;
   while (!open_.empty()) {
@@ -66,9 +66,9 @@ SearchResult ThetaStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal
       node.parent = next_parent;
       const double h = distance(nx - goal_x, ny - goal_y);
       if (seen) {
-        open_.Decrease(next, Key{next_g + h, h});
+        open_.Decrease(Entry{next_g + h, h, next});
       } else {
-        open_.Push(next, Key{next_g + h, h});
+        open_.Push(Entry{next_g + h, h, next});
       }
     };
 

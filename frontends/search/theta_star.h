@@ -27,16 +27,18 @@ class ThetaStarSearch : public PathSearch {
   SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override;
 
  private:
-  struct Key {
+  struct Entry {  // open-list entry: f = g + h, ties to the smaller h
     double f;
     double h;
-    friend bool operator<(const Key& a, const Key& b) {
+    std::int32_t node;
+    std::int32_t id() const { return node; }
+    friend bool operator<(const Entry& a, const Entry& b) {
       return a.f < b.f || (a.f == b.f && a.h < b.h);
     }
   };
   mutable SearchGrid grid_;
   mutable NodeTable<double> nodes_;
-  mutable OpenList<Key, double> open_;
+  mutable OpenList<Entry, double> open_;
   mutable std::vector<std::int32_t> ids_;
 };
 

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <queue>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -296,6 +298,175 @@ TEST(PathSearchBruteForce, ReusedInstanceSeesMapChanges) {
     ASSERT_EQ(detour.status, Status::kSuccess);
     EXPECT_GT(detour.length, 11.0 + 0.5);
   }
+}
+
+// Single-source shortest path lengths (cells) by a textbook Dijkstra over doubles, written
+// from the same rules as AllPairs, for maps too large for Floyd–Warshall; inf = unreachable.
+std::vector<double> SingleSource(const GridMap& map, Cell source) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(map.size(), inf);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  d[map.Index(source)] = 0.0;
+  queue.push({0.0, map.Index(source)});
+  while (!queue.empty()) {
+    const auto [du, u] = queue.top();
+    queue.pop();
+    if (du > d[u]) continue;
+    const Cell c = map.CellOf(u);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !Free(map, c.x + dx, c.y + dy)) continue;
+        const bool diagonal = dx != 0 && dy != 0;
+        if (diagonal && (!Free(map, c.x + dx, c.y) || !Free(map, c.x, c.y + dy))) continue;
+        const std::size_t v = map.Index(Cell{c.x + dx, c.y + dy});
+        const double dv = du + (diagonal ? std::sqrt(2.0) : 1.0);
+        if (dv < d[v]) {
+          d[v] = dv;
+          queue.push({dv, v});
+        }
+      }
+    }
+  }
+  return d;
+}
+
+// Dense obstacle fields (30-45 % blocked) are where jump point search's forced-neighbour
+// rules matter most: narrow diagonal gaps, pockets, dead ends. Every pair kind is asked:
+// random pairs, start = goal, the goal one move away (cardinal and diagonal), and pairs
+// with no path.
+TEST(PathSearchBruteForce, JpsOnDenseRandomMapsEqualsFloydWarshall) {
+  auto jps = MakeSearch("jps");
+  int compared = 0, infeasible = 0, adjacent = 0, same = 0, blocked_diagonal = 0;
+  for (std::uint32_t seed = 101; seed <= 112; ++seed) {
+    std::mt19937 rng(seed);  // sizes 8..17 x 7..15, 30..45 % blocked
+    const GridMap map = RandomMap(8 + static_cast<int>(rng() % 10), 7 + static_cast<int>(rng() % 9),
+                                  0.30 + 0.05 * (seed % 4), seed);
+    const std::vector<double> d = AllPairs(map, true);
+    const std::size_t n = map.size();
+    std::vector<Cell> free_cells;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (map.At(map.CellOf(i)) == Occupancy::kFree) free_cells.push_back(map.CellOf(i));
+    }
+    std::vector<std::pair<Cell, Cell>> queries;
+    for (int q = 0; q < 120; ++q) {
+      queries.push_back({free_cells[rng() % free_cells.size()], free_cells[rng() % free_cells.size()]});
+    }
+    for (const Cell& c : free_cells) {
+      if (rng() % 4 == 0) queries.push_back({c, c});
+      for (int k = 0; k < 9; ++k) {  // free neighbours, including corner-cut ones
+        const int dx = (k % 3) - 1, dy = (k / 3) - 1;
+        if ((dx != 0 || dy != 0) && Free(map, c.x + dx, c.y + dy) && rng() % 3 == 0) {
+          queries.push_back({c, Cell{c.x + dx, c.y + dy}});
+        }
+      }
+    }
+    for (const auto& [start, goal] : queries) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " (" + std::to_string(start.x) + "," +
+                   std::to_string(start.y) + ") -> (" + std::to_string(goal.x) + "," +
+                   std::to_string(goal.y) + ")");
+      const double truth = d[map.Index(start) * n + map.Index(goal)];
+      const SearchResult r = jps->Search(map, start, goal);
+      if (std::isinf(truth)) {
+        ASSERT_EQ(r.status, Status::kInfeasible) << r.message;
+        EXPECT_TRUE(r.cells.empty());
+        ++infeasible;
+        continue;
+      }
+      ASSERT_EQ(r.status, Status::kSuccess) << r.message;
+      ASSERT_NEAR(r.length, truth, 1e-9 * (1.0 + truth));
+      ExpectValidGridPath(map, r, start, goal, true);
+      ++compared;
+      const int dx = std::abs(goal.x - start.x), dy = std::abs(goal.y - start.y);
+      if (start == goal) ++same;
+      if (std::max(dx, dy) == 1) ++adjacent;
+      if (dx == 1 && dy == 1 && truth > std::sqrt(2.0) + 1e-9) ++blocked_diagonal;
+    }
+  }
+  EXPECT_GT(compared, 1500);
+  EXPECT_GT(infeasible, 300);
+  EXPECT_GT(same, 50);
+  EXPECT_GT(adjacent, 300);
+  EXPECT_GT(blocked_diagonal, 50);  // diagonal neighbours reachable only around a corner
+}
+
+// Long rows and columns: straight jumps scan 64 cells a word, so runs that cross word
+// boundaries, start or stop next to one, and maps whose width is not a multiple of 64 are
+// compared with a single-source Dijkstra (jps and astar).
+TEST(PathSearchBruteForce, LongRunsAcrossBitWordsEqualDijkstra) {
+  auto jps = MakeSearch("jps");
+  auto astar = MakeSearch("astar");
+  int compared = 0;
+  const int sizes[][2] = {{200, 4}, {4, 200}, {131, 67}, {64, 65}, {129, 3}};
+  std::uint32_t seed = 200;
+  for (const auto& size : sizes) {
+    for (const double density : {0.02, 0.12}) {
+      const GridMap map = RandomMap(size[0], size[1], density, ++seed);
+      std::mt19937 rng(seed);
+      for (int s = 0; s < 4; ++s) {
+        const Cell start = map.CellOf(rng() % map.size());
+        if (!Free(map, start.x, start.y)) continue;
+        const std::vector<double> d = SingleSource(map, start);
+        for (int q = 0; q < 25; ++q) {
+          const Cell goal = map.CellOf(rng() % map.size());
+          if (!Free(map, goal.x, goal.y)) continue;
+          const double truth = d[map.Index(goal)];
+          for (const auto* search : {jps.get(), astar.get()}) {
+            SCOPED_TRACE(search->name() + " seed " + std::to_string(seed));
+            const SearchResult r = search->Search(map, start, goal);
+            if (std::isinf(truth)) {
+              EXPECT_EQ(r.status, Status::kInfeasible);
+              continue;
+            }
+            ASSERT_EQ(r.status, Status::kSuccess) << r.message;
+            ASSERT_NEAR(r.length, truth, 1e-9 * (1.0 + truth));
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 600);
+}
+
+TEST(PathSearchBruteForce, JpsTablesFollowMapAndConnectivityChanges) {
+  // One instance alternates maps and 4-/8-connectivity (the 4-connected fallback rebuilds
+  // the shared grid); every answer must match the brute force of the map it was given.
+  auto jps = MakeSearch("jps");
+  const GridMap a = RandomMap(15, 11, 0.2, 301);
+  const GridMap b = RandomMap(15, 11, 0.2, 302);
+  const std::vector<double> da = AllPairs(a, true), db = AllPairs(b, true);
+  std::mt19937 rng(303);
+  int compared = 0;
+  for (int q = 0; q < 200; ++q) {
+    const bool use_a = q % 3 != 0;
+    const GridMap& map = use_a ? a : b;
+    SearchOptions options;
+    options.connectivity = q % 5 == 0 ? 4 : 8;
+    std::string why;
+    ASSERT_TRUE(jps->SetOptions(options, &why)) << why;
+    const Cell start = map.CellOf(rng() % map.size());
+    const Cell goal = map.CellOf(rng() % map.size());
+    if (!Free(map, start.x, start.y) || !Free(map, goal.x, goal.y)) continue;
+    const SearchResult r = jps->Search(map, start, goal);
+    if (options.connectivity == 4) {
+      const int steps = Bfs(map, start)[map.Index(goal)];
+      EXPECT_EQ(r.status, steps < 0 ? Status::kInfeasible : Status::kSuccess);
+      if (steps >= 0) {
+        EXPECT_DOUBLE_EQ(r.length, steps);
+      }
+      continue;
+    }
+    const double truth = (use_a ? da : db)[map.Index(start) * map.size() + map.Index(goal)];
+    if (std::isinf(truth)) {
+      EXPECT_EQ(r.status, Status::kInfeasible);
+      continue;
+    }
+    ASSERT_EQ(r.status, Status::kSuccess) << r.message;
+    EXPECT_NEAR(r.length, truth, 1e-9 * (1.0 + truth)) << "query " << q;
+    ++compared;
+  }
+  EXPECT_GT(compared, 80);
 }
 
 // ---------------------------------------------------------------- contract
@@ -597,41 +768,53 @@ std::size_t LargestBucketGap(const Benchmark& b, const std::vector<const MovingA
   return std::max(gap, run);
 }
 
-TEST_P(MovingAiScenarios, AStarAndJpsMatchPublishedOptimalLengths) {
-  const Benchmark b = LoadBenchmark(GetParam());
-  ASSERT_FALSE(b.scenarios.empty());
-  const auto picked = Sample(b, 300, 0);
-  ASSERT_EQ(picked.size(), 300u);
-  // Every bucket when there are at most 300 of them, else evenly spaced ones (maze: 1197).
+// 300 scenarios per map over every bucket (every bucket when there are at most 300 of
+// them, else 300 evenly spaced ones: maze512-1-0 has 1197), deterministic; `offset` picks
+// which scenario of a bucket. Each length must match the published optimum within 1e-5.
+std::vector<const MovingAiScenario*> CheckedSample(const Benchmark& b, std::size_t offset) {
+  const auto picked = Sample(b, 300, offset);
+  EXPECT_EQ(picked.size(), 300u);
   EXPECT_LE(LargestBucketGap(b, picked), ByBucket(b).size() / 300);
   EXPECT_TRUE(std::any_of(picked.begin(), picked.end(), [&](const MovingAiScenario* s) {
     return s->bucket == b.scenarios.back().bucket;  // the longest queries are in
   }));
-  for (const char* name : {"astar", "jps"}) {
-    SCOPED_TRACE(name);
-    auto search = MakeSearch(name);
-    for (const MovingAiScenario* s : picked) {
-      const SearchResult r = search->Search(b.map, s->start, s->goal);
-      ASSERT_EQ(r.status, Status::kSuccess) << "line " << s->line << ": " << r.message;
-      EXPECT_NEAR(r.length, s->optimal_length, 1e-5 * s->optimal_length) << "line " << s->line;
-    }
+  return picked;
+}
+
+void ExpectPublishedLengths(const Benchmark& b, const std::vector<const MovingAiScenario*>& picked,
+                            PathSearch* search) {
+  SCOPED_TRACE(search->name());
+  for (const MovingAiScenario* s : picked) {
+    const SearchResult r = search->Search(b.map, s->start, s->goal);
+    ASSERT_EQ(r.status, Status::kSuccess) << "line " << s->line << ": " << r.message;
+    EXPECT_NEAR(r.length, s->optimal_length, 1e-5 * s->optimal_length) << "line " << s->line;
   }
 }
 
-// Dijkstra expands most of a 512x512 map on a long query (~0.1 s each under the sanitizers),
-// so it gets 40 scenarios per map, still over every part of the file, checked against the
-// published lengths and against A* on the same queries; the brute-force tests above check
-// it exactly on small maps.
+TEST_P(MovingAiScenarios, AStarMatchesPublishedOptimalLengths) {
+  const Benchmark b = LoadBenchmark(GetParam());
+  ASSERT_FALSE(b.scenarios.empty());
+  ExpectPublishedLengths(b, CheckedSample(b, 0), MakeSearch("astar").get());
+}
+
+TEST_P(MovingAiScenarios, JpsMatchesPublishedOptimalLengths) {
+  const Benchmark b = LoadBenchmark(GetParam());
+  ASSERT_FALSE(b.scenarios.empty());
+  ExpectPublishedLengths(b, CheckedSample(b, 0), MakeSearch("jps").get());
+}
+
+// Dijkstra expands most of a 512x512 map on a long query, so its sample takes other
+// scenarios of the same buckets (offset 7) and is also checked against A*.
 TEST_P(MovingAiScenarios, DijkstraMatchesPublishedLengthsAndAStar) {
   const Benchmark b = LoadBenchmark(GetParam());
-  const auto picked = Sample(b, 40, 7);
-  EXPECT_LE(LargestBucketGap(b, picked), ByBucket(b).size() / 40 + 1);
+  ASSERT_FALSE(b.scenarios.empty());
+  const auto picked = CheckedSample(b, 7);
   auto dijkstra = MakeSearch("dijkstra");
+  ExpectPublishedLengths(b, picked, dijkstra.get());
   auto astar = MakeSearch("astar");
-  for (const MovingAiScenario* s : picked) {
+  for (std::size_t i = 0; i < picked.size(); i += 10) {  // every 10th: A* is a subset
+    const MovingAiScenario* s = picked[i];
     const SearchResult r = dijkstra->Search(b.map, s->start, s->goal);
-    ASSERT_EQ(r.status, Status::kSuccess) << "line " << s->line << ": " << r.message;
-    EXPECT_NEAR(r.length, s->optimal_length, 1e-5 * s->optimal_length) << "line " << s->line;
     const SearchResult a = astar->Search(b.map, s->start, s->goal);
     EXPECT_NEAR(r.length, a.length, 1e-9 * a.length) << "line " << s->line;
     EXPECT_GE(r.expansions, a.expansions);  // h = 0 can only widen the search
