@@ -18,6 +18,13 @@ target_link_libraries(trajlab_commands PUBLIC trajlab_frontends)
 target_sources(trajlab_commands PRIVATE commands/qp_command.cc)
 target_link_libraries(trajlab_commands PUBLIC trajlab_qp_registry)
 
+# `trajlab qp-bench` (issue 4): the qpbenchmark-style report docs/qp_benchmark.{md,csv}.
+target_sources(trajlab_commands PRIVATE commands/qp_bench_command.cc)
+set_property(SOURCE commands/qp_bench_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             TRAJLAB_MAROS_DIR="${PROJECT_SOURCE_DIR}/tests/data/maros_meszaros")
+target_link_libraries(trajlab_commands PUBLIC trajlab_qp_registry trajlab_formulations
+                      trajlab_corridor trajlab_frontends trajlab_timealloc)
+
 # `trajlab corridor` (issue 5).
 target_sources(trajlab_commands PRIVATE commands/corridor_command.cc)
 target_link_libraries(trajlab_commands PUBLIC trajlab_frontends trajlab_corridor)
@@ -29,6 +36,38 @@ target_link_libraries(trajlab_commands PUBLIC trajlab_pipeline)
 # `trajlab minsnap` (issue 3).
 target_sources(trajlab_commands PRIVATE commands/minsnap_command.cc)
 target_link_libraries(trajlab_commands PUBLIC trajlab_formulations)
+
+# `trajlab reproduce paper` (issue 8): the runs, claims and figure data behind
+# docs/reproduction.md; the command finds configs/paper/ and the plotting script in this tree.
+add_library(trajlab_reproduce STATIC
+  reproduce/reproduction_config.cc
+  reproduce/paper_reproduction.cc
+  reproduce/figure_data.cc
+)
+target_link_libraries(trajlab_reproduce PUBLIC trajlab_pipeline nlohmann_json::nlohmann_json)
+target_sources(trajlab_commands PRIVATE commands/reproduce_command.cc)
+set_source_files_properties(commands/reproduce_command.cc PROPERTIES
+  COMPILE_DEFINITIONS TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(trajlab_commands PUBLIC trajlab_reproduce)
+
+# The benchmark suites, the sweep runner and its report (issue 7): bench/runner/, and
+# `trajlab bench` / `trajlab report`.
+add_library(trajlab_runner STATIC
+  runner/suite.cc
+  runner/query_sampler.cc
+  runner/machine_info.cc
+  runner/run_row.cc
+  runner/runs_file.cc
+  runner/thread_pool.cc
+  runner/progress.cc
+  runner/statistics.cc
+  runner/report.cc
+  runner/sweep_runner.cc
+)
+target_link_libraries(trajlab_runner PUBLIC trajlab_pipeline nlohmann_json::nlohmann_json
+                      Threads::Threads)
+target_sources(trajlab_commands PRIVATE commands/bench_command.cc commands/report_command.cc)
+target_link_libraries(trajlab_commands PUBLIC trajlab_runner)
 
 add_executable(trajlab trajlab_main.cc)
 target_link_libraries(trajlab PRIVATE trajlab_commands CLI11::CLI11)
@@ -45,8 +84,8 @@ if(TRAJLAB_BUILD_BENCHMARKS)
   add_executable(qp_benchmark qp_benchmark.cc)
   target_compile_definitions(qp_benchmark PRIVATE
     TRAJLAB_QPS_DIR="${PROJECT_SOURCE_DIR}/tests/data/maros_meszaros")
-  target_link_libraries(qp_benchmark PRIVATE trajlab_formulations trajlab_qp trajlab_core
-                        benchmark::benchmark)
+  target_link_libraries(qp_benchmark PRIVATE trajlab_commands trajlab_formulations
+                        trajlab_qp_backends trajlab_qp trajlab_core benchmark::benchmark)
 endif()
 
 # Path search timings on the MovingAI maps (issue 2: A* expansions/s, JPS vs A* per query).
@@ -68,4 +107,12 @@ endif()
 if(TRAJLAB_BUILD_BENCHMARKS)
   add_executable(min_snap_benchmark min_snap_benchmark.cc)
   target_link_libraries(min_snap_benchmark PRIVATE trajlab_formulations benchmark::benchmark)
+endif()
+
+# The whole paper pipeline per stage and end to end, and the sweep's --jobs 1/2 throughput
+# (issue 7).
+if(TRAJLAB_BUILD_BENCHMARKS)
+  add_executable(pipeline_benchmark pipeline_benchmark.cc)
+  target_compile_definitions(pipeline_benchmark PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(pipeline_benchmark PRIVATE trajlab_runner benchmark::benchmark)
 endif()

@@ -2,12 +2,11 @@
 // (0.05 m cells, core/home_generator.h) with the paper's limits v_max = a_max = 0.25 (issue 5).
 // Targets: corridor < 0.2 ms; QP with admm < 2 ms median for ~20 segments.
 //
-// Two corridors of the same query: the dense chain box_inflation returns (the issue's
-// "~20 segments") and the same chain without redundant boxes (Corridor::WithoutRedundantBoxes,
-// what the pipeline tests use). The durations are the trapezoidal allocation on the junction
+// Argument: the home's obstacle count (seed 1): 24 gives a 7-box corridor, 49 a 20-box one
+// (the issue's "~20 segments"). The durations are the trapezoidal allocation on the junction
 // centres, lengthened by the optimiser's time-scaling retry until the QP is feasible (found
-// once, outside the timed loop), so every timed solve is of a feasible QP. Counters: segments,
-// QP size, backend iterations, status (1 = success), cost.
+// once with ipopt, outside the timed loop), so every timed solve is of the same feasible QP.
+// Counters: segments, QP size, backend iterations, status (1 = success), cost.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,30 +34,33 @@ struct Scene {
   KinematicLimits limits;
 };
 
-const Scene& TheScene() {
-  static const Scene scene = [] {
-    HomeGeneratorOptions options;  // 10 m × 10 m at 0.05 m: 200 × 200 cells
-    options.obstacle_count = 24;
-    options.seed = 1;
-    const HomeGeneratorResult home = GenerateHome(options);
-    if (home.status != Status::kSuccess) throw std::runtime_error(home.message);
-    const StartGoalResult query = PickStartGoalAcrossHome(home.home);
-    if (query.status != Status::kSuccess) throw std::runtime_error(query.message);
-    Scene s;
-    s.inflated = InflateObstacles(home.home.map, 0.2);
-    s.path = AStarSearch().Search(s.inflated, query.start_cell, query.goal_cell);
-    if (s.path.status != Status::kSuccess) throw std::runtime_error(s.path.message);
-    s.start = query.start;
-    s.goal = query.goal;
-    s.limits.v_max = 0.25;
-    s.limits.a_max = 0.25;
-    return s;
-  }();
-  return scene;
+Scene MakeScene(int obstacles) {
+  HomeGeneratorOptions options;  // 10 m × 10 m at 0.05 m: 200 × 200 cells
+  options.obstacle_count = obstacles;
+  options.seed = 1;
+  const HomeGeneratorResult home = GenerateHome(options);
+  if (home.status != Status::kSuccess) throw std::runtime_error(home.message);
+  const StartGoalResult query = PickStartGoalAcrossHome(home.home);
+  if (query.status != Status::kSuccess) throw std::runtime_error(query.message);
+  Scene s;
+  s.inflated = InflateObstacles(home.home.map, 0.2);
+  s.path = AStarSearch().Search(s.inflated, query.start_cell, query.goal_cell);
+  if (s.path.status != Status::kSuccess) throw std::runtime_error(s.path.message);
+  s.start = query.start;
+  s.goal = query.goal;
+  s.limits.v_max = 0.25;
+  s.limits.a_max = 0.25;
+  return s;
+}
+
+const Scene& TheScene(int obstacles) {
+  static const Scene simple = MakeScene(24);
+  static const Scene complex = MakeScene(49);
+  return obstacles == 24 ? simple : complex;
 }
 
 void BM_BoxInflationCorridor(benchmark::State& state) {
-  const Scene& scene = TheScene();
+  const Scene& scene = TheScene(static_cast<int>(state.range(0)));
   const BoxInflationCorridor generator;
   int boxes = 0;
   for (auto _ : state) {
@@ -69,14 +71,14 @@ void BM_BoxInflationCorridor(benchmark::State& state) {
   state.counters["boxes"] = boxes;
   state.counters["path_cells"] = static_cast<double>(scene.path.cells.size());
 }
-BENCHMARK(BM_BoxInflationCorridor)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoxInflationCorridor)->Arg(24)->Arg(49)->Unit(benchmark::kMicrosecond);
 
 // The formulation's input at durations for which the QP is feasible (ipopt decides).
-BezierCorridorInput FeasibleInput(bool drop_redundant) {
-  const Scene& scene = TheScene();
-  CorridorResult corridor = BoxInflationCorridor().Generate(scene.inflated, scene.path.cells);
+BezierCorridorInput FeasibleInput(int obstacles) {
+  const Scene& scene = TheScene(obstacles);
+  const CorridorResult corridor =
+      BoxInflationCorridor().Generate(scene.inflated, scene.path.cells);
   if (corridor.status != Status::kSuccess) throw std::runtime_error(corridor.message);
-  if (drop_redundant) corridor.corridor = corridor.corridor.WithoutRedundantBoxes();
   const AllocationResult allocation = TimeAllocatorRegistry().Create("trapezoidal")->Allocate(
       corridor.corridor.Waypoints(scene.start, scene.goal), scene.limits);
   if (allocation.status != Status::kSuccess) throw std::runtime_error(allocation.message);
@@ -91,8 +93,8 @@ BezierCorridorInput FeasibleInput(bool drop_redundant) {
   return input;
 }
 
-void RunQp(benchmark::State& state, const QpSolver& solver, bool drop_redundant) {
-  const BezierCorridorInput input = FeasibleInput(drop_redundant);
+void RunQp(benchmark::State& state, const QpSolver& solver) {
+  const BezierCorridorInput input = FeasibleInput(static_cast<int>(state.range(0)));
   BezierCorridorFormulation formulation;
   QpProblem problem;
   QpSolution solution;
@@ -114,19 +116,23 @@ void RunQp(benchmark::State& state, const QpSolver& solver, bool drop_redundant)
   state.SetLabel(ToString(solution.status));
 }
 
-void BM_BezierQpAdmm(benchmark::State& state) {
-  RunQp(state, AdmmSolver(), state.range(0) != 0);
+void BM_BezierQpAdmm(benchmark::State& state) { RunQp(state, AdmmSolver()); }
+// With polishing (exact equality rows when the active set is right; see the tests).
+void BM_BezierQpAdmmPolish(benchmark::State& state) {
+  AdmmOptions options;
+  options.polish = true;
+  RunQp(state, AdmmSolver(options));
 }
 void BM_BezierQpIpopt(benchmark::State& state) {
   static const std::unique_ptr<QpSolver> ipopt = MakeIpoptSolver();
-  RunQp(state, *ipopt, state.range(0) != 0);
+  RunQp(state, *ipopt);
 }
-// Argument: 0 = the dense box_inflation chain, 1 = without redundant boxes.
-BENCHMARK(BM_BezierQpAdmm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BezierQpIpopt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BezierQpAdmm)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BezierQpAdmmPolish)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BezierQpIpopt)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
 
 void BM_BezierQpBuild(benchmark::State& state) {
-  const BezierCorridorInput input = FeasibleInput(state.range(0) != 0);
+  const BezierCorridorInput input = FeasibleInput(static_cast<int>(state.range(0)));
   BezierCorridorFormulation formulation;
   QpProblem problem;
   std::string message;
@@ -136,7 +142,7 @@ void BM_BezierQpBuild(benchmark::State& state) {
   }
   state.counters["segments"] = input.num_segments();
 }
-BENCHMARK(BM_BezierQpBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BezierQpBuild)->Arg(24)->Arg(49)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace trajlab

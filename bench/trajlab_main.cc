@@ -2,16 +2,23 @@
 // translation unit that includes CLI11 (slow to compile); each subcommand's work lives in
 // bench/commands/<name>_command.{h,cc} as a plain function returning the exit code:
 // 0 success, 1 a failed plan or solve, 2 bad input.
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "bench/commands/bench_command.h"
 #include "bench/commands/config_command.h"
 #include "bench/commands/corridor_command.h"
 #include "bench/commands/minsnap_command.h"
 #include "bench/commands/plan_command.h"
+#include "bench/commands/qp_bench_command.h"
 #include "bench/commands/qp_command.h"
+#include "bench/commands/report_command.h"
+#include "bench/commands/reproduce_command.h"
 #include "bench/commands/search_command.h"
 #include "bench/commands/timealloc_command.h"
 #include "core/build_info.h"
@@ -103,6 +110,22 @@ void AddQpCommand(CLI::App& app, int* exit_code) {
   cmd->callback([exit_code] { *exit_code = trajlab::RunQpCommand(args, std::cout, std::cerr); });
 }
 
+void AddQpBenchCommand(CLI::App& app, int* exit_code) {
+  static trajlab::QpBenchArgs args;
+  CLI::App* cmd = app.add_subcommand(
+      "qp-bench", "Compare the QP backends on Maros-Meszaros and trajectory QPs (docs/qp_benchmark.md)");
+  cmd->add_option("--out", args.out, "Output prefix: writes PREFIX.md and PREFIX.csv")
+      ->capture_default_str();
+  cmd->add_option("--backends", args.backends, "Backends, comma-separated (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--eps", args.eps, "eps_abs = eps_rel of every solve")->capture_default_str();
+  cmd->add_option("--time-limit", args.time_limit, "Seconds per solve")->capture_default_str();
+  cmd->add_option("--repeats", args.repeats, "Keep the fastest of N solves")->capture_default_str();
+  cmd->add_option("--maros", args.maros_dir, "Directory of the Maros-Meszaros QPS files");
+  cmd->add_option("--export", args.export_dir, "Also write every problem as JSON here");
+  cmd->callback([exit_code] { *exit_code = trajlab::RunQpBenchCommand(args, std::cout, std::cerr); });
+}
+
 void AddMinsnapCommand(CLI::App& app, int* exit_code) {
   static trajlab::MinsnapArgs args;
   CLI::App* cmd = app.add_subcommand(
@@ -153,6 +176,52 @@ void AddPlanCommands(CLI::App& app, int* exit_code) {
       [exit_code] { *exit_code = trajlab::RunConfigCheckCommand(check, std::cout, std::cerr); });
 }
 
+void AddReproduceCommand(CLI::App& app, int* exit_code) {
+  static trajlab::ReproduceArgs args;
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce", "Reproduce the paper's figures and claims (docs/reproduction.md)");
+  cmd->add_option("what", args.what, "What to reproduce: paper")->required();
+  cmd->add_option("--out", args.out_dir, "Output directory (data, claims, figures)")
+      ->capture_default_str();
+  cmd->add_option("--config", args.config,
+                  "Reproduction config (default: configs/paper/reproduction.yaml of the source tree)");
+  cmd->add_option("--plot-script", args.plot_script,
+                  "Plotting script (default: bench/reproduce/plot_paper_figures.py)");
+  cmd->add_option("--python", args.python, "Python with matplotlib")->capture_default_str();
+  cmd->add_option("--figures", args.figures_dir, "Figure directory (default: OUT/figures)");
+  cmd->add_option("--formats", args.formats, "Figure formats, comma-separated")
+      ->capture_default_str();
+  cmd->add_flag("--no-plots", args.no_plots, "Write data and claims only");
+  cmd->add_flag("--strict", args.strict, "Exit 1 when a claim of the paper fails");
+  cmd->callback([exit_code] { *exit_code = trajlab::RunReproduceCommand(args, std::cout, std::cerr); });
+}
+
+void AddBenchCommands(CLI::App& app, int* exit_code) {
+  static trajlab::BenchArgs bench;
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Run a benchmark suite: every (variant, map, query, repeat) -> DIR/runs.jsonl");
+  cmd->add_option("suite", bench.suite, "Suite YAML (e.g. configs/suites/paper_ablation.yaml)")
+      ->required();
+  cmd->add_option("--out", bench.out_dir, "Output folder (runs.jsonl, summary.md, summary.csv)")
+      ->required();
+  cmd->add_option("--jobs", bench.jobs, "Worker threads")->capture_default_str();
+  cmd->add_flag("--resume", bench.resume, "Skip the runs already recorded in DIR/runs.jsonl");
+  cmd->add_option("--filter", bench.filter, "Only run ids matching this regex (variant/map/qK/rR)");
+  cmd->add_flag("--no-progress", bench.no_progress, "No progress on stderr");
+  cmd->callback([exit_code] {
+    bench.redraw = isatty(fileno(stderr)) != 0;
+    *exit_code = trajlab::RunBenchCommand(bench, std::cout, std::cerr);
+  });
+
+  static trajlab::ReportArgs report;
+  CLI::App* rc = app.add_subcommand("report", "Write DIR/summary.md and summary.csv from DIR/runs.jsonl");
+  rc->add_option("dir", report.dir, "Folder holding runs.jsonl")->required();
+  rc->add_option("--time-shift", report.time_shift_ms,
+                 "Shift of the shifted geometric mean of times, ms")
+      ->capture_default_str();
+  rc->callback([exit_code] { *exit_code = trajlab::RunReportCommand(report, std::cout, std::cerr); });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -168,8 +237,11 @@ int main(int argc, char** argv) {
   AddCorridorCommand(app, &exit_code);
   AddTimeallocCommand(app, &exit_code);
   AddQpCommand(app, &exit_code);
+  AddQpBenchCommand(app, &exit_code);
   AddMinsnapCommand(app, &exit_code);
   AddPlanCommands(app, &exit_code);
+  AddBenchCommands(app, &exit_code);
+  AddReproduceCommand(app, &exit_code);
 
   try {
     app.parse(argc, argv);

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The README's first command: install the Debian packages, build trajlab (Release), and run
-# the main job on the bundled default map.
+# the main job on the bundled default: `trajlab reproduce paper`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh
 bash scripts/build.sh release
-./build/release/bench/trajlab search --map tests/data/rosmaps/turtlebot3_world/map.yaml \
-  --start -2.0,-0.5 --goal 2.0,0.5 --radius 0.1 "$@"
+# The main job: reproduce the paper's figures and claims on the bundled stand-in homes
+# (configs/paper/, docs/reproduction.md); data, figures and claims go to build/reproduction.
+./build/release/bench/trajlab reproduce paper --out build/reproduction "$@"

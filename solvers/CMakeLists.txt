@@ -4,6 +4,7 @@ add_library(trajlab_qp STATIC
   qp/qp_solver.cc
   qp/quasidefinite_ldl.cc
   qp/admm_solver.cc
+  qp/equality_projection.cc
   qp/qp_json.cc
   qp/qps_reader.cc
 )

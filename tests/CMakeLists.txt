@@ -26,7 +26,7 @@ target_link_libraries(field_test PRIVATE trajlab_core)
 
 trajlab_add_test(qp_test qp/maros_meszaros_test.cc qp/admm_test.cc qp/qp_validation_test.cc
                  qp/qps_reader_test.cc qp/qp_json_test.cc qp/quasidefinite_ldl_test.cc
-                 qp/qp_command_test.cc)
+                 qp/qp_command_test.cc qp/qp_test_support.cc qp/equality_projection_test.cc)
 target_link_libraries(qp_test PRIVATE trajlab_commands trajlab_qp_registry trajlab_qp
                       trajlab_formulations nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -37,7 +37,7 @@ target_link_libraries(timealloc_test PRIVATE trajlab_timealloc trajlab_commands
                       trajlab_formulations)
 
 trajlab_add_test(qp_backends_test qp/qp_backends_test.cc qp/qp_backends_maros_test.cc
-                 qp/qp_backends_test_util.cc)
+                 qp/qp_backends_test_util.cc qp/qp_test_support.cc qp/qp_agreement_test.cc)
 target_link_libraries(qp_backends_test PRIVATE trajlab_qp_backends trajlab_qp)
 
 trajlab_add_test(trajectory_test core/polynomial_trajectory_test.cc core/bezier_test.cc
@@ -61,3 +61,14 @@ trajlab_add_test(pipeline_test pipeline/pipeline_config_test.cc pipeline/pipelin
                  pipeline/plan_command_test.cc)
 target_compile_definitions(pipeline_test PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(pipeline_test PRIVATE trajlab_pipeline trajlab_commands)
+
+# Suites, the sweep runner and the report: `trajlab bench` / `trajlab report` (issue 7).
+trajlab_add_test(bench_runner_test bench/suite_test.cc bench/sweep_test.cc)
+target_compile_definitions(bench_runner_test PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_runner_test PRIVATE trajlab_runner trajlab_commands)
+
+# `trajlab reproduce paper` (issue 8): the reproduction, its data files and the paper's claims
+# it confirms (docs/reproduction.md); plots only when /usr/bin/python3 has matplotlib.
+trajlab_add_test(reproduce_test bench/reproduce_test.cc)
+target_compile_definitions(reproduce_test PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(reproduce_test PRIVATE trajlab_reproduce trajlab_commands)

@@ -46,6 +46,7 @@ nlohmann::json ToJson(const CorridorArgs& args, const Eigen::Vector2d& start,
                     {"cells", path.cells.size()},
                     {"length", path.length},
                     {"time_s", path.time_s}};
+  json["candidate_boxes"] = corridor.candidate_boxes;
   json["boxes"] = boxes;
   json["waypoints"] = waypoints;  // start, junction centres, goal
   json["time_s"] = corridor.time_s;
@@ -118,7 +119,8 @@ int RunCorridorCommand(const CorridorArgs& args, std::ostream& out, std::ostream
 
   const Corridor& c = corridor.corridor;
   out << std::setprecision(9);
-  out << "corridor: " << c.size() << " boxes (box_inflation, radius " << args.radius
+  out << "corridor: " << c.size() << " boxes of " << corridor.candidate_boxes
+      << " candidates (box_inflation, radius " << args.radius
       << " m, max half size " << args.max_half_size << " m), path " << path.cells.size()
       << " cells / " << path.length << " m, search " << path.time_s * 1e3 << " ms, corridor "
       << corridor.time_s * 1e3 << " ms\n";

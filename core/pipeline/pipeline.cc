@@ -150,6 +150,27 @@ bool DensifyPath(const GridMap& map, const std::vector<Cell>& vertices, std::vec
   return true;
 }
 
+std::string StageType(const PipelineConfig& c, const std::string& stage) {
+  if (stage == "search") return c.search.type;
+  if (stage == "simplify") return c.simplify.type;
+  if (stage == "corridor") return c.corridor.type;
+  if (stage == "timealloc") return c.timealloc.type;
+  if (stage == "formulation") return ToString(c.formulation.type);
+  if (stage == "qp") return c.qp.type;
+  return "";
+}
+
+std::vector<StageRecord> NotRunStages(const PipelineConfig& config) {
+  std::vector<StageRecord> stages;
+  for (const std::string& name : StageNames()) {
+    StageRecord record;
+    record.stage = name;
+    record.type = StageType(config, name);
+    stages.push_back(record);
+  }
+  return stages;
+}
+
 const StageRecord& PlanResult::stage(const std::string& name) const {
   for (const StageRecord& record : stages) {
     if (record.stage == name) return record;
@@ -208,17 +229,7 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
   PlanResult r;
   r.start = start;
   r.goal = goal;
-  for (const std::string& name : StageNames()) {
-    StageRecord record;
-    record.stage = name;
-    if (name == "search") record.type = c.search.type;
-    if (name == "simplify") record.type = c.simplify.type;
-    if (name == "corridor") record.type = c.corridor.type;
-    if (name == "timealloc") record.type = c.timealloc.type;
-    if (name == "formulation") record.type = ToString(c.formulation.type);
-    if (name == "qp") record.type = c.qp.type;
-    r.stages.push_back(record);
-  }
+  r.stages = NotRunStages(c);
   StageLog log(&r);
   // The overall status is that of the first stage that ran and did not succeed.
   auto finish = [&]() -> PlanResult {
@@ -268,10 +279,7 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
       r.corridor = w.corridor_->Generate(inflated, r.dense_path);
       status = r.corridor.status;
       message = r.corridor.message;
-      r.corridor_boxes_generated = r.corridor.corridor.size();
-      if (status == Status::kSuccess && c.corridor.drop_redundant) {
-        r.corridor.corridor = r.corridor.corridor.WithoutRedundantBoxes();
-      }
+      r.corridor_boxes_generated = r.corridor.candidate_boxes;
       r.has_corridor = status == Status::kSuccess;
     }
     log.Record("corridor", status, message, watch.Seconds());

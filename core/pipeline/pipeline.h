@@ -86,6 +86,13 @@ inline const std::vector<std::string>& StageNames() {
   return names;
 }
 
+// The configured type of a stage of StageNames() ("astar", "admm", ...; "" for input,
+// verification and metrics): what StageRecord::type holds, also for runs that never planned.
+std::string StageType(const PipelineConfig& config, const std::string& stage);
+// One not-run record per StageNames() entry with its configured type: what Plan() starts
+// from, and the stages of a row for a run that never planned (the sweep runner).
+std::vector<StageRecord> NotRunStages(const PipelineConfig& config);
+
 // The figures of one run (docs/metrics.md). NaN (null in JSON) when not measured.
 struct PlanMetrics {
   // Cost.
@@ -145,8 +152,8 @@ struct PlanResult {
   std::vector<Cell> dense_path;    // the corridor's input (theta_star: densified)
   SimplifiedPath simplified;
   bool has_corridor = false;
-  CorridorResult corridor;         // the corridor the formulation used (after drop_redundant)
-  int corridor_boxes_generated = 0;  // boxes before drop_redundant
+  CorridorResult corridor;         // the corridor the formulation used
+  int corridor_boxes_generated = 0;  // candidate boxes grown before the chain was selected
   Eigen::Matrix2Xd segment_points;   // time allocation's input (segment end points)
   AllocationResult allocation;
   std::vector<double> durations;   // s, the durations of the final trajectory

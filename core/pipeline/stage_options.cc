@@ -133,17 +133,13 @@ CorridorStageConfig ReadCorridorSection(const ConfigValue* section, ConfigSchema
   config.type = r.RequiredChoice(
       "type", CorridorTypes(),
       "safety corridor along the dense path (paper Fig. 2); none = no corridor (min_snap)");
-  if (config.enabled()) {
-    config.drop_redundant =
-        r.Bool("drop_redundant", config.drop_redundant,
-               "keep only the boxes needed for a chain of overlapping boxes "
-               "(Corridor::WithoutRedundantBoxes; better conditioned QPs)");
-  }
   if (config.type == "box_inflation") {
     r.SetSchemaSection("corridor[box_inflation]");
     BoxInflationOptions& o = config.box_inflation;
     o.max_half_size = r.Number("max_half_size", o.max_half_size, NumberRange::Positive(), "m",
                                "largest growth of a box side from its seed");
+    o.min_overlap = r.Number("min_overlap", o.min_overlap, NumberRange::NonNegative(), "m",
+                             "junctions at least this wide in x and y wherever the map allows");
     Validate(r, o);
   }
   r.Finish();

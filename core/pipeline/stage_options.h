@@ -69,9 +69,6 @@ inline constexpr const char* kNoCorridor = "none";
 struct CorridorStageConfig {
   std::string type;  // CorridorGeneratorRegistry name, or "none"
   BoxInflationOptions box_inflation;
-  // Keep only the boxes Corridor::WithoutRedundantBoxes keeps (see corridor.h for why: a
-  // dense chain of nearly equal boxes makes the QP badly conditioned).
-  bool drop_redundant = true;
 
   bool enabled() const { return type != kNoCorridor; }
 };

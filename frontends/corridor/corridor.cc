@@ -1,5 +1,6 @@
 #include "frontends/corridor/corridor.h"
 
+#include <limits>
 #include <sstream>
 
 namespace trajlab {
@@ -20,29 +21,10 @@ Eigen::Matrix2Xd Corridor::Waypoints(const Eigen::Vector2d& start,
   return points;
 }
 
-Corridor Corridor::WithoutRedundantBoxes() const {
-  Corridor kept;
-  if (boxes.empty()) return kept;
-  const bool has_cells = cell_boxes.size() == boxes.size();
-  auto keep = [&](int j) {
-    kept.boxes.push_back(boxes[j]);
-    if (has_cells) kept.cell_boxes.push_back(cell_boxes[j]);
-  };
-  int last = 0;
-  keep(0);
-  while (last + 1 < size()) {
-    int next = last + 1;  // the next box always overlaps (a corridor guarantee)
-    for (int candidate = size() - 1; candidate > last + 1; --candidate) {
-      const Eigen::AlignedBox2d overlap = boxes[last].intersection(boxes[candidate]);
-      if (!overlap.isEmpty() && overlap.volume() > 0.0) {
-        next = candidate;
-        break;
-      }
-    }
-    keep(next);
-    last = next;
-  }
-  return kept;
+double Corridor::MinJunctionWidth() const {
+  double width = std::numeric_limits<double>::infinity();
+  for (int j = 0; j + 1 < size(); ++j) width = std::min(width, Junction(j).sizes().minCoeff());
+  return width;
 }
 
 std::string Corridor::Verify(const GridMap& map, const Eigen::Vector2d& start,

@@ -4,6 +4,7 @@
 // segment stays inside it.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct CellBox {
   }
 };
 
+// The cells two boxes share (empty, width() ≤ 0 or height() ≤ 0, when they are disjoint).
+inline CellBox Intersection(const CellBox& a, const CellBox& b) {
+  return CellBox{std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y),
+                 std::min(a.max_x, b.max_x), std::min(a.max_y, b.max_y)};
+}
+
 // The world rectangle covered by a cell range (cell borders, not centres).
 Eigen::AlignedBox2d WorldBox(const GridMap& map, const CellBox& cells);
 
@@ -52,14 +59,8 @@ struct Corridor {
   // junction region, goal.
   Eigen::Matrix2Xd Waypoints(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const;
 
-  // A sub-chain without redundant boxes (added for the Bezier formulation, issue 5): keeps
-  // box 0, then repeatedly the farthest later box that overlaps the last kept one with
-  // positive area, until the last box is kept. Consecutive kept boxes overlap with positive
-  // area and the first and last boxes stay, so Verify's guarantees still hold. Why: a dense
-  // chain of nearly equal boxes has junction centres a cell apart, so time allocation gives
-  // segments of ~0.1 s next to segments of several seconds, and the snap cost (∝ T^(−7))
-  // then spans ~12 decades, which no QP backend solves accurately.
-  Corridor WithoutRedundantBoxes() const;
+  // The smallest side of any junction region, metres (+∞ for a single box).
+  double MinJunctionWidth() const;
 
   // Checks the guarantees the formulation relies on: every box free on `map`, consecutive
   // boxes overlap with positive area, start in the first box, goal in the last. Returns an
@@ -72,6 +73,7 @@ struct CorridorResult {
   Status status = Status::kSolverError;
   std::string message;
   Corridor corridor;
+  int candidate_boxes = 0;  // boxes grown before the chain was selected (generator-specific)
   double time_s = 0.0;
 };
 

@@ -1,5 +1,7 @@
 #include "solvers/formulation/bezier_corridor.h"
 
+#include "core/polynomial_trajectory.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -126,19 +128,13 @@ const char* KindName(RowLabel::Kind kind) {
   return "?";
 }
 
-// n!/(n−r)!: the factor between Δ^r of the control points and the r-th τ-derivative's
-// control points.
-double Falling(int n, int r) {
-  double value = 1.0;
-  for (int i = 0; i < r; ++i) value *= n - i;
-  return value;
-}
-
 using Triplet = Eigen::Triplet<double, int>;
 
-// Appends rows of the constraint matrix together with their bounds and labels. Every
-// difference term also moves the row's bounds by the same term applied to the reference
-// control points, because the variables are offsets from them (x = c − r).
+// Appends rows of the constraint matrix together with their bounds and labels. A row is
+// written on control points; each point's terms (its free variables) go into the row, and
+// its constant part r + δ moves the row's bounds. Duplicate columns are summed and
+// coefficients that cancel (to rounding) are dropped; a row left without a variable is not
+// emitted but checked against its bounds.
 class RowWriter {
  public:
   RowWriter(const BezierCorridorFormulation& formulation, std::vector<Triplet>* entries,
@@ -147,35 +143,78 @@ class RowWriter {
       : formulation_(formulation), entries_(entries), lower_(lower), upper_(upper),
         labels_(labels) {}
 
-  int NewRow(double lower, double upper, const RowLabel& label) {
-    lower_->push_back(lower);
-    upper_->push_back(upper);
-    labels_->push_back(label);
-    return static_cast<int>(lower_->size()) - 1;
+  void Begin(double lower, double upper, const RowLabel& label) {
+    lower_bound_ = lower;
+    upper_bound_ = upper;
+    label_ = label;
+    offset_ = 0.0;
+    terms_.clear();
   }
 
   // weight · Δ^r c_{first} of (segment, axis): Σ_l weight (−1)^(r−l) C(r, l) c_{first+l}.
-  void AddDifference(int row, int segment, int axis, int first, int order, double weight) {
+  void AddDifference(int segment, int axis, int first, int order, double weight) {
     const int D = formulation_.dimension();
     const int n = formulation_.degree();
     for (int l = 0; l <= order; ++l) {
       const double sign = (order - l) % 2 == 0 ? 1.0 : -1.0;
-      const int column =
-          BezierCorridorFormulation::VariableIndex(D, n, segment, axis, first + l);
-      entries_->emplace_back(row, column, weight * sign * Binomial(order, l));
+      const int point = BezierCorridorFormulation::PointIndex(D, n, segment, axis, first + l);
+      formulation_.AddPointTerms(point, weight * sign * Binomial(order, l), &terms_, &offset_);
     }
-    const double shift =
-        weight * formulation_.ReferenceDifference(segment, axis, first, order);
-    (*lower_)[row] -= shift;
-    (*upper_)[row] -= shift;
+    offset_ += weight * formulation_.ReferenceDifference(segment, axis, first, order);
   }
 
+  // Emits the row; returns false (row dropped) when it has no variable left and its constant
+  // value lies outside the bounds by more than rounding.
+  bool End() {
+    std::sort(terms_.begin(), terms_.end(),
+              [](const auto& a, const auto& b) { return a.column < b.column; });
+    std::size_t kept = 0;
+    double largest = 0.0;
+    for (std::size_t t = 0; t < terms_.size(); ++t) {
+      if (kept > 0 && terms_[kept - 1].column == terms_[t].column) {
+        terms_[kept - 1].coefficient += terms_[t].coefficient;
+      } else {
+        terms_[kept++] = terms_[t];
+      }
+    }
+    terms_.resize(kept);
+    for (const auto& t : terms_) largest = std::max(largest, std::abs(t.coefficient));
+    const double lower = lower_bound_ - offset_;
+    const double upper = upper_bound_ - offset_;
+    bool any = false;
+    for (const auto& t : terms_) any |= std::abs(t.coefficient) > kCancelled * largest;
+    if (!any) {
+      const double slack = 1e-12 * (1.0 + std::abs(offset_));
+      return lower <= slack && upper >= -slack;
+    }
+    const int row = static_cast<int>(lower_->size());
+    lower_->push_back(lower);
+    upper_->push_back(upper);
+    labels_->push_back(label_);
+    for (const auto& t : terms_) {
+      if (std::abs(t.coefficient) > kCancelled * largest) {
+        entries_->emplace_back(row, t.column, t.coefficient);
+      }
+    }
+    return true;
+  }
+
+  const RowLabel& label() const { return label_; }
+
  private:
+  // A sum of O(1) coefficients that should be zero ends within a few ulps of it.
+  static constexpr double kCancelled = 1e-12;
+
   const BezierCorridorFormulation& formulation_;
   std::vector<Triplet>* entries_;
   std::vector<double>* lower_;
   std::vector<double>* upper_;
   std::vector<RowLabel>* labels_;
+  std::vector<BezierCorridorFormulation::Term> terms_;
+  double lower_bound_ = 0.0;
+  double upper_bound_ = 0.0;
+  double offset_ = 0.0;
+  RowLabel label_;
 };
 
 std::string DescribePoint(const Eigen::VectorXd& p) {
@@ -229,7 +268,7 @@ Eigen::MatrixXd BernsteinEnergyHessian(int degree, int order, double duration) {
       gram(i, l) = Binomial(m, i) * Binomial(m, l) / ((2 * m + 1) * Binomial(2 * m, i + l));
     }
   }
-  const double falling = Falling(n, k);
+  const double falling = FallingFactorial(n, k);
   // dt = T dτ and d/dt = T⁻¹ d/dτ: the integral scales by T^(1−2k).
   const double scale = falling * falling * std::pow(duration, 1 - 2 * k);
   H.noalias() = scale * (diff.transpose() * gram * diff);
@@ -306,6 +345,7 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
   num_segments_ = h;
   dimension_ = D;
   degree_ = n;
+  duration_dependent_ = false;
   durations_.assign(input.durations.data(), input.durations.data() + h);
   // The reference polyline: start, the centre of each junction (after the margin), goal.
   linear_reference_ = k >= 2;
@@ -316,58 +356,164 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
         0.5 * (boxes[j].min.cwiseMax(boxes[j + 1].min) + boxes[j].max.cwiseMin(boxes[j + 1].max));
   }
   waypoints_.col(h) = input.goal;
-  const int num_variables = h * D * (n + 1);
+  const int num_points = h * D * (n + 1);
 
-  // P = 2·H_j / objective_scale on every (segment, axis) block, upper triangle only. The
+  // ---- the points as affine functions of the variables (see the header comment)
+  eliminated_ = opt.eliminate_equalities && n >= 2 * std::max(b, c) + 1;
+  terms_.clear();
+  terms_.reserve(num_points);
+  term_begin_.assign(num_points + 1, 0);
+  delta_.assign(num_points, 0.0);
+  num_variables_ = 0;
+  std::vector<Term> composed;
+  for (int j = 0; j < h; ++j) {
+    for (int d = 0; d < D; ++d) {
+      for (int i = 0; i <= n; ++i) {
+        const int p = PointIndex(D, n, j, d, i);
+        term_begin_[p] = static_cast<int>(terms_.size());
+        if (!eliminated_) {
+          terms_.push_back({num_variables_++, 1.0});
+          continue;
+        }
+        const bool start_group = j == 0 && i <= b;
+        const bool end_group = j == h - 1 && i >= n - b;
+        if (start_group || end_group) {
+          // c_r = Σ_s C(r,s) Δ^s c_0 at the start; c_{n−r} = Σ_s C(r,s) (−1)^s Δ^s c_{n−s} at
+          // the end; Δ^s c = g_s T^s (n−s)!/n! (eq. 9).
+          const int r = start_group ? i : n - i;
+          const Eigen::MatrixXd& state = start_group ? start_derivatives : end_derivatives;
+          const double T = durations_[j];
+          double value = start_group ? input.start[d] : input.goal[d];
+          for (int order = 1; order <= r; ++order) {
+            const double sign = start_group || order % 2 == 0 ? 1.0 : -1.0;
+            value += sign * Binomial(r, order) * state(d, order - 1) * std::pow(T, order) /
+                     FallingFactorial(n, order);
+          }
+          delta_[p] = value - ReferencePoint(j, d, i);
+        } else if (j > 0 && i <= c) {
+          // c_{j,r} = Σ_t (−1)^t [Σ_{s≥t} C(r,s) C(s,t) ρ^s] c_{j−1,n−t} (eq. 10 solved for
+          // the first c+1 points of segment j).
+          const double rho = durations_[j] / durations_[j - 1];
+          double offset = -ReferencePoint(j, d, i);
+          composed.clear();
+          for (int t = 0; t <= i; ++t) {
+            double weight = 0.0;
+            for (int sdeg = t; sdeg <= i; ++sdeg) {
+              weight += Binomial(i, sdeg) * Binomial(sdeg, t) * std::pow(rho, sdeg);
+            }
+            if (t % 2 == 1) weight = -weight;
+            const int source = PointIndex(D, n, j - 1, d, n - t);
+            AddPointTerms(source, weight, &composed, &offset);
+            offset += weight * ReferencePoint(j - 1, d, n - t);
+          }
+          terms_.insert(terms_.end(), composed.begin(), composed.end());
+          delta_[p] = offset;
+        } else {
+          terms_.push_back({num_variables_++, 1.0});
+        }
+      }
+    }
+  }
+  term_begin_[num_points] = static_cast<int>(terms_.size());
+  const int num_variables = num_variables_;
+
+  // ---- objective: P_c = 2·H_j / objective_scale on every (segment, axis) block. The
   // unit-duration matrix is computed once; each segment only rescales it by
   // (T_j / T_ref)^(1−2k), T_ref = the mean duration.
   const double mean_duration =
       std::accumulate(durations_.begin(), durations_.end(), 0.0) / static_cast<double>(h);
-  const double falling = Falling(n, k);
+  const double falling = FallingFactorial(n, k);
   objective_scale_ =
       opt.normalize_objective ? falling * falling * std::pow(mean_duration, 1 - 2 * k) : 1.0;
   const Eigen::MatrixXd unit_hessian =
       BernsteinEnergyHessian(n, k, 1.0) / (opt.normalize_objective ? falling * falling : 1.0);
   const double reference_duration = opt.normalize_objective ? mean_duration : 1.0;
-  std::vector<Triplet> p_entries;
-  p_entries.reserve(static_cast<std::size_t>(h) * D * (n + 1) * (n + 2) / 2);
+  std::vector<double> segment_scale(h);
   for (int j = 0; j < h; ++j) {
-    const double scale = 2.0 * std::pow(reference_duration / durations_[j], 2 * k - 1);
-    for (int d = 0; d < D; ++d) {
-      const int base = VariableIndex(D, n, j, d, 0);
-      for (int col = 0; col <= n; ++col) {
-        for (int row = 0; row <= col; ++row) {
-          const double value = scale * unit_hessian(row, col);
-          if (value != 0.0) p_entries.emplace_back(base + row, base + col, value);
+    segment_scale[j] = 2.0 * std::pow(reference_duration / durations_[j], 2 * k - 1);
+  }
+  std::vector<Triplet> p_entries;
+  QpProblem qp;
+  qp.q = Eigen::VectorXd::Zero(num_variables);
+  qp.c = 0.0;
+  if (!eliminated_) {
+    // E = I, δ = 0: P = P_c (upper triangle), q = 0 (P_c r = 0).
+    p_entries.reserve(static_cast<std::size_t>(h) * D * (n + 1) * (n + 2) / 2);
+    for (int j = 0; j < h; ++j) {
+      for (int d = 0; d < D; ++d) {
+        const int base = PointIndex(D, n, j, d, 0);
+        for (int col = 0; col <= n; ++col) {
+          for (int row = 0; row <= col; ++row) {
+            const double value = segment_scale[j] * unit_hessian(row, col);
+            if (value != 0.0) p_entries.emplace_back(base + row, base + col, value);
+          }
+        }
+      }
+    }
+  } else {
+    // Per (segment, axis) block: the block's points are B = E_blk x + δ_blk; its cost
+    // ½BᵀH B adds E_blkᵀ H E_blk to P, E_blkᵀ H δ_blk to q and ½δ_blkᵀ H δ_blk to the constant.
+    std::vector<Term> block_terms;
+    std::vector<int> owner;  // point (within the block) of each block term
+    Eigen::VectorXd block_delta(n + 1);
+    for (int j = 0; j < h; ++j) {
+      for (int d = 0; d < D; ++d) {
+        const int base = PointIndex(D, n, j, d, 0);
+        block_terms.clear();
+        owner.clear();
+        for (int i = 0; i <= n; ++i) {
+          for (int t = term_begin_[base + i]; t < term_begin_[base + i + 1]; ++t) {
+            block_terms.push_back(terms_[t]);
+            owner.push_back(i);
+          }
+          block_delta[i] = delta_[base + i];
+        }
+        const Eigen::VectorXd h_delta = segment_scale[j] * (unit_hessian * block_delta);
+        qp.c += 0.5 * block_delta.dot(h_delta);
+        for (std::size_t a = 0; a < block_terms.size(); ++a) {
+          qp.q[block_terms[a].column] += block_terms[a].coefficient * h_delta[owner[a]];
+          for (std::size_t e = 0; e < block_terms.size(); ++e) {
+            if (block_terms[a].column > block_terms[e].column) continue;  // upper triangle
+            const double value = segment_scale[j] * unit_hessian(owner[a], owner[e]) *
+                                 block_terms[a].coefficient * block_terms[e].coefficient;
+            if (value != 0.0) {
+              p_entries.emplace_back(block_terms[a].column, block_terms[e].column, value);
+            }
+          }
         }
       }
     }
   }
 
-  // Row counts, to reserve exactly.
+  // ---- rows
   const int hodograph_orders[3] = {opt.limit_velocity ? 1 : 0, opt.limit_acceleration ? 2 : 0,
                                    opt.limit_jerk ? 3 : 0};
-  std::size_t rows = static_cast<std::size_t>(h) * D * (n + 1) - static_cast<std::size_t>(h - 1) * D;
-  std::size_t entries = rows;
+  std::size_t rows = static_cast<std::size_t>(h) * D * (n + 1);
   for (int r : hodograph_orders) {
-    if (r == 0) continue;
-    rows += static_cast<std::size_t>(h) * D * (n + 1 - r);
-    entries += static_cast<std::size_t>(h) * D * (n + 1 - r) * (r + 1);
+    if (r != 0) rows += static_cast<std::size_t>(h) * D * (n + 1 - r);
   }
-  rows += 2 * static_cast<std::size_t>(D) * (b + 1);
-  entries += static_cast<std::size_t>(D) * (b + 1) * (b + 2);
-  rows += static_cast<std::size_t>(h - 1) * D * (c + 1);
-  entries += static_cast<std::size_t>(h - 1) * D * (c + 1) * (c + 2);
-
+  if (!eliminated_) {
+    rows += 2 * static_cast<std::size_t>(D) * (b + 1) + static_cast<std::size_t>(h - 1) * D * (c + 1);
+  }
   std::vector<Triplet> a_entries;
   std::vector<double> lower;
   std::vector<double> upper;
-  a_entries.reserve(entries);
+  a_entries.reserve(rows * (c + 2));
   lower.reserve(rows);
   upper.reserve(rows);
   labels_.clear();
   labels_.reserve(rows);
   RowWriter writer(*this, &a_entries, &lower, &upper, &labels_);
+  // A row without variables that its bounds exclude: the problem is infeasible as built.
+  auto violated = [&](const RowLabel& label) {
+    // Such rows involve only boundary-fixed points: they move with the durations exactly
+    // when the boundary states are not at rest.
+    duration_dependent_ = start_derivatives.cwiseAbs().maxCoeff() > 0.0 ||
+                          end_derivatives.cwiseAbs().maxCoeff() > 0.0;
+    return report(Status::kInfeasible,
+                  "the boundary states alone violate " + DescribeRow(label) +
+                      " (no free control point is left in that row)");
+  };
 
   for (int j = 0; j < h; ++j) {
     const double T = durations_[j];
@@ -384,8 +530,9 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
           lo = std::max(lo, boxes[j + 1].min[d]);
           hi = std::min(hi, boxes[j + 1].max[d]);
         }
-        const int row = writer.NewRow(lo, hi, {RowLabel::Kind::kCorridor, j, d, i});
-        writer.AddDifference(row, j, d, i, 0, 1.0);
+        writer.Begin(lo, hi, {RowLabel::Kind::kCorridor, j, d, i});
+        writer.AddDifference(j, d, i, 0, 1.0);
+        if (!writer.End()) return violated(writer.label());
       }
       // Eq. 8: |n!/(n−r)! T^(−r) Δ^r c_i| ≤ limit_r, written as |Δ^r c_i| ≤ limit_r T^r (n−r)!/n!.
       for (int r : hodograph_orders) {
@@ -393,53 +540,58 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
         const RowLabel::Kind kind = r == 1   ? RowLabel::Kind::kVelocity
                                     : r == 2 ? RowLabel::Kind::kAcceleration
                                              : RowLabel::Kind::kJerk;
-        const double bound = hodograph_limit[r - 1] * std::pow(T, r) / Falling(n, r);
+        const double bound = hodograph_limit[r - 1] * std::pow(T, r) / FallingFactorial(n, r);
         for (int i = 0; i + r <= n; ++i) {
-          const int row = writer.NewRow(-bound, bound, {kind, j, d, i});
-          writer.AddDifference(row, j, d, i, r, 1.0);
+          // With elimination, Δ^r c_{j,0} = ρ^r Δ^r c_{j−1,n−r}: segment j−1's last row.
+          if (eliminated_ && j > 0 && i == 0 && r <= c) continue;
+          writer.Begin(-bound, bound, {kind, j, d, i});
+          writer.AddDifference(j, d, i, r, 1.0);
+          if (!writer.End()) return violated(writer.label());
         }
       }
     }
   }
-  // Eq. 9: p^(r)(0) = g0_r and p^(r)(T) = gT_r, as Δ^r c = g_r T^r (n−r)!/n!.
-  for (int end = 0; end < 2; ++end) {
-    const int j = end == 0 ? 0 : h - 1;
-    const double T = durations_[j];
-    for (int d = 0; d < D; ++d) {
-      for (int r = 0; r <= b; ++r) {
-        double value;
-        if (r == 0) {
-          value = end == 0 ? input.start[d] : input.goal[d];
-        } else {
-          const double g = end == 0 ? start_derivatives(d, r - 1) : end_derivatives(d, r - 1);
-          value = g * std::pow(T, r) / Falling(n, r);
+  if (!eliminated_) {
+    // Eq. 9: p^(r)(0) = g0_r and p^(r)(T) = gT_r, as Δ^r c = g_r T^r (n−r)!/n!.
+    for (int end = 0; end < 2; ++end) {
+      const int j = end == 0 ? 0 : h - 1;
+      const double T = durations_[j];
+      for (int d = 0; d < D; ++d) {
+        for (int r = 0; r <= b; ++r) {
+          double value;
+          if (r == 0) {
+            value = end == 0 ? input.start[d] : input.goal[d];
+          } else {
+            const double g = end == 0 ? start_derivatives(d, r - 1) : end_derivatives(d, r - 1);
+            value = g * std::pow(T, r) / FallingFactorial(n, r);
+          }
+          writer.Begin(value, value,
+                       {end == 0 ? RowLabel::Kind::kStart : RowLabel::Kind::kEnd, j, d, r});
+          writer.AddDifference(j, d, end == 0 ? 0 : n - r, r, 1.0);
+          writer.End();
         }
-        const int row = writer.NewRow(
-            value, value, {end == 0 ? RowLabel::Kind::kStart : RowLabel::Kind::kEnd, j, d, r});
-        writer.AddDifference(row, j, d, end == 0 ? 0 : n - r, r, 1.0);
       }
     }
-  }
-  // Eq. 10: p_j^(r)(T_j) = p_{j+1}^(r)(0), times T̄^r (n−r)!/n!.
-  for (int j = 0; j + 1 < h; ++j) {
-    const double reference = std::min(durations_[j], durations_[j + 1]);
-    for (int d = 0; d < D; ++d) {
-      for (int r = 0; r <= c; ++r) {
-        const int row = writer.NewRow(0.0, 0.0, {RowLabel::Kind::kContinuity, j, d, r});
-        writer.AddDifference(row, j, d, n - r, r, std::pow(reference / durations_[j], r));
-        writer.AddDifference(row, j + 1, d, 0, r, -std::pow(reference / durations_[j + 1], r));
+    // Eq. 10: p_j^(r)(T_j) = p_{j+1}^(r)(0), times T̄^r (n−r)!/n!.
+    for (int j = 0; j + 1 < h; ++j) {
+      const double reference = std::min(durations_[j], durations_[j + 1]);
+      for (int d = 0; d < D; ++d) {
+        for (int r = 0; r <= c; ++r) {
+          writer.Begin(0.0, 0.0, {RowLabel::Kind::kContinuity, j, d, r});
+          writer.AddDifference(j, d, n - r, r, std::pow(reference / durations_[j], r));
+          writer.AddDifference(j + 1, d, 0, r, -std::pow(reference / durations_[j + 1], r));
+          writer.End();
+        }
       }
     }
   }
 
-  QpProblem qp;
   std::ostringstream name;
-  name << "bezier_corridor k=" << k << " n=" << n << " h=" << h << " D=" << D;
+  name << "bezier_corridor k=" << k << " n=" << n << " h=" << h << " D=" << D
+       << (eliminated_ ? " eliminated" : "");
   qp.name = name.str();
   qp.P.resize(num_variables, num_variables);
   qp.P.setFromTriplets(p_entries.begin(), p_entries.end());
-  qp.q = Eigen::VectorXd::Zero(num_variables);
-  qp.c = 0.0;
   const int m = static_cast<int>(lower.size());
   qp.A.resize(m, num_variables);
   qp.A.setFromTriplets(a_entries.begin(), a_entries.end());
@@ -448,6 +600,14 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
   *problem = std::move(qp);
   if (message) message->clear();
   return Status::kSuccess;
+}
+
+void BezierCorridorFormulation::AddPointTerms(int point, double weight, std::vector<Term>* terms,
+                                              double* offset) const {
+  for (int t = term_begin_[point]; t < term_begin_[point + 1]; ++t) {
+    terms->push_back({terms_[t].column, weight * terms_[t].coefficient});
+  }
+  *offset += weight * delta_[point];
 }
 
 Status BezierCorridorFormulation::Recover(const Eigen::VectorXd& x, BezierTrajectory* trajectory,
@@ -460,10 +620,10 @@ Status BezierCorridorFormulation::Recover(const Eigen::VectorXd& x, BezierTrajec
   const int h = num_segments_;
   const int n = degree_;
   if (h == 0) return fail("no QP has been built");
-  if (x.size() != static_cast<Eigen::Index>(h) * D * (n + 1)) {
+  if (x.size() != num_variables_) {
     std::ostringstream os;
     os << "solution has " << x.size() << " entries, the bezier_corridor QP has "
-       << h * D * (n + 1);
+       << num_variables_;
     return fail(os.str());
   }
   if (!x.allFinite()) return fail("solution has non-finite entries");
@@ -473,7 +633,12 @@ Status BezierCorridorFormulation::Recover(const Eigen::VectorXd& x, BezierTrajec
   for (int j = 0; j < h; ++j) {
     for (int d = 0; d < D; ++d) {
       for (int i = 0; i <= n; ++i) {
-        points(d, i) = x[VariableIndex(D, n, j, d, i)] + ReferencePoint(j, d, i);
+        const int p = PointIndex(D, n, j, d, i);
+        double value = ReferencePoint(j, d, i) + delta_[p];
+        for (int t = term_begin_[p]; t < term_begin_[p + 1]; ++t) {
+          value += terms_[t].coefficient * x[terms_[t].column];
+        }
+        points(d, i) = value;
       }
     }
     segments.emplace_back(points, durations_[j]);

@@ -5,40 +5,56 @@
 //
 // Segment j is p(t) = Σ_i c_{j,·,i} b_{n,i}(τ), τ = (t − t_j)/T_j ∈ [0, 1] (eq. 5), with
 // control points c IN METRES (real positions, not the paper's scaled control points;
-// docs/bezier_corridor.md gives the mapping c = m_j·d with m_j = T_j). The variables are the
-// offsets of the control points from reference control points r, in metres:
-//   x[(j·D + d)·(n+1) + i] = c_{j,d,i} − r_{j,d,i}   (segment j, axis d, control point i),
-// where r_j runs linearly (r_{j,i} = w_j + (i/n)(w_{j+1} − w_j)) along the polyline w through
-// the start, the centres of the junctions (box j ∩ box j+1) and the goal; for k = 1 r_j is the
-// constant midpoint. Δ^k r = 0, so the cost of x is exactly the cost of c (no q, no constant),
-// but the solver works on numbers of the size of the deviation from that polyline instead of
-// the size of the map: with P entries up to ~T^(−7)·10^6, ½xᵀPx of absolute positions loses
-// most of its digits to cancellation. r itself is corridor-feasible (a junction centre lies
-// in both its boxes), so x = 0 satisfies every box row.
+// docs/bezier_corridor.md gives the mapping c = m_j·d with m_j = T_j).
+//
+// Variables. Every control point is c_{j,d,i} = r_{j,d,i} + δ_{j,d,i} + Σ_k E_{(j,d,i),k} x_k,
+// an affine function of the QP variables x (metres), around reference control points r that
+// run linearly (r_{j,i} = w_j + (i/n)(w_{j+1} − w_j)) along the polyline w through the start,
+// the centres of the junctions (box j ∩ box j+1) and the goal (for k = 1, r_j is the constant
+// midpoint). Δ^k r = 0, so r costs nothing, and the solver works on numbers of the size of
+// the deviation from that polyline instead of the size of the map (with P entries up to
+// ~T^(−7)·10^6, ½xᵀPx of absolute positions loses most of its digits to cancellation).
+//  - eliminate_equalities (needs n ≥ 2·max(b, c) + 1): the equalities of eqs. 9–10
+//    hold BY CONSTRUCTION. The first b+1 points of segment 0 and the last b+1 of segment h−1
+//    are constants of the boundary states; for j ≥ 1 the first c+1 points of segment j are
+//    the linear function of the last c+1 of segment j−1 that equates derivatives 0..c at the
+//    joint (from Δ^s c_{j,0} = ρ^s Δ^s c_{j−1,n−s}, ρ = T_j/T_{j−1}, and c_r = Σ_s C(r,s) Δ^s c_0):
+//        c_{j,r} = Σ_{t=0}^{r} (−1)^t [Σ_{s=t}^{r} C(r,s) C(s,t) ρ^s] c_{j−1,n−t},  r = 0..c.
+//    The other points are free: x = their offsets c − r. There are no equality rows; the
+//    corridor and limit rows of eliminated points become general rows on the free points of
+//    the previous segment; rows with no free point left are checked at build and dropped.
+//  - otherwise (the default, or n too small): every point is free (x = c − r, E = I, δ = 0),
+//    and eqs. 9–10 are equality rows (below).
 // Real-time derivatives are hodographs with control points
 //   c^(r)_i = n!/(n−r)! · T_j^(−r) · Δ^r c_i,   Δ^r c_i = Σ_l (−1)^(r−l) C(r, l) c_{i+l},
-// so every constraint of eqs. 7–10 is linear in x with small integer coefficients; the
-// bounds below are those on c, each moved by the same row applied to r.
+// so every constraint of eqs. 7–10 is linear in c with small integer coefficients; the
+// bounds below are those on c, each moved by the same row applied to r + δ.
 //
-// Objective (eq. 12): ½xᵀPx with P = 2·blockdiag(H_j)/objective_scale per segment and axis,
+// Objective (eq. 12): ½cᵀP_c c with P_c = 2·blockdiag(H_j)/objective_scale per segment and
+// axis,
 //   H_j = T_j^(1−2k) (n!/(n−k)!)² · Δ_kᵀ G_{n−k} Δ_k,
 //   G_m(i, l) = ∫_0^1 b_{m,i} b_{m,l} dτ = C(m, i) C(m, l) / ((2m + 1) C(2m, i + l)),
-// where Δ_k is the (n−k+1)×(n+1) k-th forward-difference matrix. So ½xᵀPx·objective_scale
-// is exactly the real-time cost (no quadrature, no basis change); objective_scale is 1 unless
+// where Δ_k is the (n−k+1)×(n+1) k-th forward-difference matrix; in x: P = EᵀP_cE,
+// q = EᵀP_cδ, constant ½δᵀP_cδ (P_c r = 0). So the QP objective × objective_scale is exactly
+// the real-time cost (no quadrature, no basis change); objective_scale is 1 unless
 // options.normalize_objective.
 //
-// Rows, in this order (RowLabel says which is which), each scaled so its coefficients are
-// O(1) integers (or ratios ≤ 1) and its bounds are in metres:
+// Rows, in this order (RowLabel says which is which), each scaled so its coefficients on c
+// are O(1) integers (or ratios ≤ 1) and its bounds are in metres:
 //   corridor (eq. 7):      lo_{j,d} + margin ≤ c_{j,d,i} ≤ hi_{j,d} − margin,   i = 0..n,
 //                          except that the joint point c_{j,n} = c_{j+1,0} has one row, in
 //                          box j ∩ box j+1 (the same set; no duplicated active rows);
 //   velocity (eq. 8):      |Δ c_i|   ≤ v_max·T_j / n,               i = 0..n−1;
 //   acceleration (eq. 8):  |Δ² c_i|  ≤ a_max·T_j² / (n(n−1)),       i = 0..n−2;
 //   jerk (optional):       |Δ³ c_i|  ≤ j_max·T_j³ / (n(n−1)(n−2)),  i = 0..n−3;
+//                          (with elimination, the order-r ≤ c row of point 0 of segment
+//                          j ≥ 1 is omitted: it is the last order-r row of segment j−1 times
+//                          ρ^r, bound included)
 //   start/end (eq. 9):     Δ^r c_0 (of segment 0) = g0_r · T_0^r (n−r)!/n!, r = 0..b,
 //                          and the same with the last r+1 control points of segment h−1;
 //   continuity (eq. 10):   (T̄/T_j)^r Δ^r c_{j,n−r} − (T̄/T_{j+1})^r Δ^r c_{j+1,0} = 0,
-//                          r = 0..c, T̄ = min(T_j, T_{j+1}) (real-time equality × T̄^r (n−r)!/n!).
+//                          r = 0..c, T̄ = min(T_j, T_{j+1}) (real-time equality × T̄^r (n−r)!/n!);
+//                          start/end and continuity rows exist only without elimination.
 #pragma once
 
 #include <string>
@@ -72,6 +88,14 @@ struct BezierCorridorOptions {
   // (∝ T^(1−2k)) and the backends' absolute tolerances would otherwise be meaningless.
   // The optimum is unchanged; cost = objective × objective_scale. false: P is the real cost.
   bool normalize_objective = true;
+  // Make eqs. 9–10 exact by construction (see the header comment): the boundary and
+  // continuity equalities are not rows but eliminate the points they determine. Used when
+  // n ≥ 2·max(b, c) + 1 (the paper's n = 7, b = c = 3 qualifies); otherwise, or when false,
+  // they are equality rows, met only to the backend's tolerance. Off by default: Ipopt
+  // solves both forms to the same optimum, but admm converges far worse on the eliminated
+  // one (its rows carry ρ^c = (T_j/T_{j−1})^c and its linear term is large; measured in
+  // docs/bezier_corridor.md), while with rows and polishing it meets them to ~1e-11.
+  bool eliminate_equalities = false;
 
   bool IsValid(std::string* why) const;
 };
@@ -125,8 +149,9 @@ struct TightConstraint {
 
 class BezierCorridorFormulation {
  public:
-  // Index of c_{j,d,i} in the variable vector, for the given dimension and degree.
-  static int VariableIndex(int dimension, int degree, int segment, int axis, int point) {
+  // Index of c_{j,d,i} among all control points, for the given dimension and degree (also
+  // its variable index when nothing is eliminated).
+  static int PointIndex(int dimension, int degree, int segment, int axis, int point) {
     return (segment * dimension + axis) * (degree + 1) + point;
   }
 
@@ -137,7 +162,8 @@ class BezierCorridorFormulation {
   // margin) that do not intersect.
   Status Build(const BezierCorridorInput& input, QpProblem* problem, std::string* message);
 
-  // The trajectory of a solution x of the last built QP (size h·D·(n+1)): c = x + r.
+  // The trajectory of a solution x of the last built QP (size num_variables()):
+  // c = r + δ + E x.
   Status Recover(const Eigen::VectorXd& x, BezierTrajectory* trajectory,
                  std::string* message) const;
 
@@ -161,6 +187,22 @@ class BezierCorridorFormulation {
   double objective_scale() const { return objective_scale_; }
 
   const std::vector<RowLabel>& row_labels() const { return labels_; }
+  // Whether the last build eliminated eqs. 9–10 (see the header comment).
+  bool eliminated() const { return eliminated_; }
+  int num_variables() const { return num_variables_; }
+  // After Build returned kInfeasible: true when the reason may go away with other durations
+  // (a row without free points, fixed by nonzero boundary derivatives and the durations,
+  // violated), false when it is purely geometric (the time-scaling retry cannot help).
+  bool infeasibility_depends_on_durations() const { return duration_dependent_; }
+
+  // Control point p (PointIndex) of the last build is r_p + δ_p + Σ coefficient·x[column]:
+  // appends weight × its terms to *terms and adds weight·δ_p to *offset.
+  struct Term {
+    int column = 0;
+    double coefficient = 0.0;
+  };
+  void AddPointTerms(int point, double weight, std::vector<Term>* terms, double* offset) const;
+
   int num_segments() const { return num_segments_; }
   int dimension() const { return dimension_; }
   int degree() const { return degree_; }
@@ -169,6 +211,12 @@ class BezierCorridorFormulation {
  private:
   std::vector<RowLabel> labels_;
   std::vector<double> durations_;
+  std::vector<Term> terms_;       // of all points, in point order
+  std::vector<int> term_begin_;   // size h·D·(n+1) + 1
+  std::vector<double> delta_;
+  bool eliminated_ = false;
+  bool duration_dependent_ = false;
+  int num_variables_ = 0;
   Eigen::MatrixXd waypoints_;
   bool linear_reference_ = true;
   double objective_scale_ = 1.0;

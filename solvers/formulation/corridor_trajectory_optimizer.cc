@@ -94,13 +94,31 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
     std::string message;
     const Status built = formulation.Build(input, &problem, &message);
     result.build_time_s += build_watch.Seconds();
-    // A build failure does not depend on the durations (see Build), so no retry helps.
-    if (built != Status::kSuccess) return finish(built, "bezier_corridor: " + message);
-    result.num_variables = problem.num_variables();
-    result.num_constraints = problem.num_constraints();
-    result.objective_scale = formulation.objective_scale();
-
-    result.qp = solver_.Solve(problem, settings_);
+    if (built == Status::kInfeasible && formulation.infeasibility_depends_on_durations()) {
+      // Boundary-fixed control points outside their rows at these durations: the same
+      // evidence a solver would give, handled like an infeasible solve.
+      result.qp = QpSolution{};
+      result.qp.status = Status::kInfeasible;
+      result.qp.message = message;
+    } else if (built != Status::kSuccess) {
+      // Any other build failure does not depend on the durations, so no retry helps.
+      return finish(built, "bezier_corridor: " + message);
+    } else {
+      result.num_variables = problem.num_variables();
+      result.num_constraints = problem.num_constraints();
+      result.objective_scale = formulation.objective_scale();
+      if (problem.num_variables() == 0) {
+        // Everything is fixed by the boundary states (one segment of degree 2b+1, with
+        // elimination) and Build has checked every row: nothing is left to solve.
+        result.qp = QpSolution{};
+        result.qp.status = Status::kSuccess;
+        result.qp.backend = solver_.name();
+        result.qp.objective = problem.c;
+        result.qp.residuals.objective = problem.c;
+      } else {
+        result.qp = solver_.Solve(problem, settings_);
+      }
+    }
     result.solve_time_s += result.qp.solve_time_s;
     if (result.qp.status == Status::kInfeasible) {
       if (attempt == 0 || attempt == retry.max_tries) {
@@ -126,7 +144,13 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
     break;
   }
 
-  if (result.qp.x.size() == problem.num_variables()) {
+  if (result.qp.x.size() == problem.num_variables()) {  // (also for 0 variables)
+    if (options_.project_equalities && problem.num_variables() > 0) {
+      result.projection = ProjectOntoEqualityRows(problem, &result.qp.x);
+      if (result.projection.applied && result.qp.y.size() == problem.num_constraints()) {
+        result.qp.residuals = ComputeResiduals(problem, result.qp.x, result.qp.y);
+      }
+    }
     std::string message;
     if (formulation.Recover(result.qp.x, &result.trajectory, &message) == Status::kSuccess) {
       result.polynomial = result.trajectory.ToPolynomial();

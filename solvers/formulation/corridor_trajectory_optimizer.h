@@ -16,6 +16,7 @@
 #include "frontends/corridor/corridor.h"
 #include "solvers/formulation/bezier_corridor.h"
 #include "solvers/qp/qp_problem.h"
+#include "solvers/qp/equality_projection.h"
 #include "solvers/qp/qp_solver.h"
 
 namespace trajlab {
@@ -31,6 +32,10 @@ struct CorridorTrajectoryOptimizerOptions {
   BezierCorridorOptions formulation;
   TimeScalingRetry time_scaling_retry;
   int tightest_count = 5;  // ≥ 0: how many tight constraints an infeasible result names
+  // After a solve that returned x, project it onto the equality rows (continuity and
+  // boundary, eqs. 9–10; solvers/qp/equality_projection.h), so that an iterative backend's
+  // row residual does not become a jump at a joint. No effect with eliminate_equalities.
+  bool project_equalities = true;
 
   bool IsValid(std::string* why) const;
 };
@@ -41,7 +46,9 @@ struct CorridorTrajectoryResult {
   BezierTrajectory trajectory;      // set whenever the last QP returned a solution vector
   PolynomialTrajectory polynomial;  // the same in the τ-monomial basis (eq. 6)
   double cost = 0.0;                // Σ_j ∫‖p^(k)‖² dt of the trajectory (exact)
-  QpSolution qp;                    // the last solve's answer
+  QpSolution qp;                    // the last solve's answer (x and residuals after the
+                                    // projection)
+  EqualityProjection projection;    // what project_equalities did to the last x
   double objective_scale = 1.0;     // of the last QP: cost = qp.objective × this
   int num_variables = 0;            // of the last QP
   int num_constraints = 0;

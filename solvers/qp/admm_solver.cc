@@ -38,6 +38,7 @@ bool AdmmOptions::IsValid(std::string* why) const {
   if (check_termination <= 0) return fail("check_termination must be positive");
   if (!positive(polish_delta)) return fail("polish_delta must be > 0");
   if (polish_refine_iter < 0) return fail("polish_refine_iter must be >= 0");
+  if (polish_max_corrections < 0) return fail("polish_max_corrections must be >= 0");
   if (!positive(eps_prim_inf)) return fail("eps_prim_inf must be > 0");
   if (!positive(eps_dual_inf)) return fail("eps_dual_inf must be > 0");
   if (!(infinity > 0.0)) return fail("infinity must be > 0");
@@ -193,12 +194,30 @@ Csc BuildKkt(const Csc& p_upper, const Csc& a_rows, const std::vector<int>& rows
   return kkt;
 }
 
+// The constraint part of the refinement residual g − K·t for K = [H, A_Sᵀ; A_S, 0]:
+// residual[0, n) −= A_Sᵀ·t_y (its first block must already hold g_x − H·t_x) and
+// residual[n + s] = targets[s] − (A_S·t_x)_s. A_S = the rows `rows` of A, given by rows.
+void SubtractConstraintTerms(const Csc& a_rows, const std::vector<int>& rows, int n,
+                             const VectorXd& t, const double* targets, VectorXd* residual) {
+  for (std::size_t s = 0; s < rows.size(); ++s) {
+    const int row = rows[s];
+    double a_x = 0.0;
+    for (int p = a_rows.colptr[row]; p < a_rows.colptr[row + 1]; ++p) {
+      (*residual)[a_rows.rowind[p]] -= a_rows.values[p] * t[n + s];
+      a_x += a_rows.values[p] * t[a_rows.rowind[p]];
+    }
+    (*residual)[n + s] = targets[s] - a_x;
+  }
+}
+
 // Ruiz equilibration (paper §5.1, Algorithm 2) clamps each norm to this range so that
 // empty or tiny columns are left alone instead of being blown up.
 constexpr double kMinScalingNorm = 1e-4;
 constexpr double kMaxScalingNorm = 1e4;
 constexpr double kScalingTolerance = 1e-3;
 constexpr double kTiny = 1e-30;  // guards divisions and "is this vector nonzero"
+// Rows with more nonzeros stay in the KKT system (the fill test is quadratic in them).
+constexpr int kMaxFoldedRowNonzeros = 16;
 
 double LimitScalingNorm(double norm) {
   if (norm < kMinScalingNorm) return 1.0;
@@ -225,6 +244,9 @@ class AdmmRun {
   bool Setup(std::string* error);
   void Equilibrate();
   void SetRowRhos();
+  void SplitRows();
+  bool BuildKktSystem(std::string* error);
+  void AssembleKktValues();
   void Iterate();
   void ComputeIterateResiduals(Residuals* r);
   bool Converged(const Residuals& r) const;
@@ -233,6 +255,9 @@ class AdmmRun {
   bool MaybeUpdateRho(const Residuals& r, std::string* error);
   void Unscale(const VectorXd& xs, const VectorXd& ys, VectorXd* x, VectorXd* y) const;
   bool Polish(QpSolution* solution, std::string* outcome);
+  bool RestoreEqualities(QpSolution* solution, std::string* report);
+  bool PolishSolve(const std::vector<int>& active, const std::vector<int>& state, VectorXd* xs,
+                   VectorXd* ys, std::string* error);
   QpSolution Finish(Status status, const std::string& message);
 
   const QpProblem& problem_;
@@ -257,13 +282,32 @@ class AdmmRun {
   VectorXd x_, z_, y_, x_prev_, y_prev_;
   VectorXd rhs_;  // n + m: right-hand side, then (x̃, ν)
   VectorXd ax_, px_, aty_;  // products Āx̄, P̄x̄, Āᵀȳ
+  VectorXd z_tilde_;  // Āx̃ of the current x-step
+  VectorXd folded_w_;  // ρᵢzᵢ − yᵢ of the folded rows
+  Csc a_folded_;       // Ā restricted to the folded rows (by columns; other rows empty)
   VectorXd work_n_, work_m_, delta_n_, delta_m_;
 
+  // Row partition of the x-step (see SplitRows): rows kept in the KKT system, and inequality
+  // rows folded into its (1,1) block as ρᵢ·AᵢᵀAᵢ because that adds no nonzero to P's pattern.
+  std::vector<int> kept_rows_;
+  std::vector<int> folded_rows_;
+  // ρᵢ·coefficient lands at kkt_.values[position] for every pair (j, k) of a folded row.
+  struct FoldedEntry {
+    int position;
+    int row;
+    double coefficient;  // Āᵢⱼ·Āᵢₖ
+  };
+  std::vector<FoldedEntry> folded_entries_;
+  std::vector<double> kkt_base_values_;  // kkt_ values without any ρ-dependent term
+
   Csc kkt_;
-  std::vector<int> kkt_rho_pos_;
+  std::vector<int> kkt_rho_pos_;  // value position of the diagonal of kept row t
   QuasiDefiniteLdl ldl_;
   int rho_updates_ = 0;
   int iterations_ = 0;
+  // Verbose log: ms since the start when scaling, KKT assembly, AMD + symbolic analysis and
+  // the first numeric factorisation were done.
+  double setup_ms_[4] = {0, 0, 0, 0};
 };
 
 bool AdmmRun::Setup(std::string* error) {
@@ -308,12 +352,9 @@ bool AdmmRun::Setup(std::string* error) {
   rho_row_inv_.resize(m_);
   SetRowRhos();
 
-  std::vector<int> all_rows(m_);
-  for (int i = 0; i < m_; ++i) all_rows[i] = i;
-  std::vector<double> neg_diag(rho_row_inv_.data(), rho_row_inv_.data() + m_);
-  kkt_ = BuildKkt(p_, a_rows_, all_rows, options_.sigma, neg_diag, &kkt_rho_pos_);
-  if (!ldl_.Analyze(kkt_.cols, kkt_.colptr.data(), kkt_.rowind.data(), error)) return false;
-  if (!ldl_.Factorize(kkt_.values.data(), error)) return false;
+  setup_ms_[0] = watch_.Seconds() * 1e3;
+  SplitRows();
+  if (!BuildKktSystem(error)) return false;
 
   x_ = VectorXd::Zero(n_);
   z_ = VectorXd::Zero(m_);
@@ -324,12 +365,14 @@ bool AdmmRun::Setup(std::string* error) {
   }
   x_prev_ = x_;
   y_prev_ = y_;
-  rhs_.resize(n_ + m_);
+  rhs_.resize(n_ + static_cast<int>(kept_rows_.size()));
   ax_.resize(m_);
   px_.resize(n_);
   aty_.resize(n_);
   work_n_.resize(n_);
   work_m_.resize(m_);
+  z_tilde_.resize(m_);
+  folded_w_.setZero(m_);
   delta_n_.resize(n_);
   delta_m_.resize(m_);
   // z starts on the box at Āx̄ (its value only enters the first right-hand side).
@@ -423,17 +466,152 @@ void AdmmRun::SetRowRhos() {
   }
 }
 
-// One ADMM iteration (paper Algorithm 1, steps 3-7), in the scaled variables.
+// Which rows stay in the KKT system. Eliminating row i from [P + σI, Aᵀ; A, −R⁻¹] (its
+// second-block equation gives νᵢ = ρᵢ(Āᵢx̃ − zᵢ) + yᵢ) adds ρᵢĀᵢᵀĀᵢ to the (1,1) block;
+// when every pair of Āᵢ's columns is already a nonzero of P (a box row on one variable, a
+// velocity or acceleration row inside one segment's dense Hessian block) that costs no fill,
+// and the KKT system loses a row: on the 100-segment corridor QP it shrinks from 6410 to
+// 2210 rows. Equality rows stay (their ρ is 1e3 times larger and would swamp P).
+void AdmmRun::SplitRows() {
+  kept_rows_.clear();
+  folded_rows_.clear();
+  kept_rows_.reserve(m_);
+  auto has_p_entry = [this](int row, int col) {  // (row < col) in P's upper pattern
+    const int* begin = p_.rowind.data() + p_.colptr[col];
+    const int* end = p_.rowind.data() + p_.colptr[col + 1];
+    return std::binary_search(begin, end, row);
+  };
+  for (int i = 0; i < m_; ++i) {
+    const int begin = a_rows_.colptr[i];
+    const int end = a_rows_.colptr[i + 1];
+    bool fold = options_.fold_rows && kind_[i] != RowKind::kEquality &&
+                end - begin <= kMaxFoldedRowNonzeros;
+    for (int p = begin; p < end && fold; ++p) {
+      for (int r = p + 1; r < end && fold; ++r) {
+        const int a = a_rows_.rowind[p];
+        const int b = a_rows_.rowind[r];
+        fold = a == b || has_p_entry(std::min(a, b), std::max(a, b));
+      }
+    }
+    (fold ? folded_rows_ : kept_rows_).push_back(i);
+  }
+  std::vector<char> folded(m_, 0);
+  for (int i : folded_rows_) folded[i] = 1;
+  a_folded_.rows = m_;
+  a_folded_.cols = n_;
+  a_folded_.colptr.assign(n_ + 1, 0);
+  a_folded_.rowind.clear();
+  a_folded_.values.clear();
+  for (int col = 0; col < n_; ++col) {
+    for (int p = a_.colptr[col]; p < a_.colptr[col + 1]; ++p) {
+      if (!folded[a_.rowind[p]]) continue;
+      a_folded_.rowind.push_back(a_.rowind[p]);
+      a_folded_.values.push_back(a_.values[p]);
+    }
+    a_folded_.colptr[col + 1] = static_cast<int>(a_folded_.rowind.size());
+  }
+}
+
+// Builds the pattern of the reduced KKT system, the positions of the folded terms, and
+// factorises it (AMD + symbolic once, then numeric).
+bool AdmmRun::BuildKktSystem(std::string* error) {
+  const int k = static_cast<int>(kept_rows_.size());
+  std::vector<double> neg_diag(k);
+  for (int t = 0; t < k; ++t) neg_diag[t] = rho_row_inv_[kept_rows_[t]];
+  kkt_ = BuildKkt(p_, a_rows_, kept_rows_, options_.sigma, neg_diag, &kkt_rho_pos_);
+  kkt_base_values_ = kkt_.values;
+  // Position of entry (a, b), a ≤ b, of the (1,1) block: column b holds P's off-diagonal
+  // rows (sorted) and then the diagonal.
+  auto position = [this](int a, int b) {
+    const int begin = kkt_.colptr[b];
+    const int diagonal = kkt_.colptr[b + 1] - 1;
+    if (a == b) return diagonal;
+    const int* found =
+        std::lower_bound(kkt_.rowind.data() + begin, kkt_.rowind.data() + diagonal, a);
+    return static_cast<int>(found - kkt_.rowind.data());
+  };
+  folded_entries_.clear();
+  for (int i : folded_rows_) {
+    for (int p = a_rows_.colptr[i]; p < a_rows_.colptr[i + 1]; ++p) {
+      for (int r = p; r < a_rows_.colptr[i + 1]; ++r) {
+        const int a = a_rows_.rowind[p];
+        const int b = a_rows_.rowind[r];
+        // (ĀᵢᵀĀᵢ)_ab = Āᵢₐ·Āᵢb; each pair a ≠ b once, at its upper-triangle place.
+        folded_entries_.push_back({position(std::min(a, b), std::max(a, b)), i,
+                                   a_rows_.values[p] * a_rows_.values[r]});
+      }
+    }
+  }
+  AssembleKktValues();
+  setup_ms_[1] = watch_.Seconds() * 1e3;
+  if (!ldl_.Analyze(kkt_.cols, kkt_.colptr.data(), kkt_.rowind.data(), error)) return false;
+  setup_ms_[2] = watch_.Seconds() * 1e3;
+  if (!ldl_.Factorize(kkt_.values.data(), error)) return false;
+  setup_ms_[3] = watch_.Seconds() * 1e3;
+  return true;
+}
+
+// kkt_.values for the current ρ: the ρ-free part, ρᵢ·ĀᵢⱼĀᵢₖ of every folded row, and
+// −1/ρᵢ on the diagonal of every kept row.
+void AdmmRun::AssembleKktValues() {
+  std::copy(kkt_base_values_.begin(), kkt_base_values_.end(), kkt_.values.begin());
+  for (const FoldedEntry& e : folded_entries_) {
+    kkt_.values[e.position] += rho_row_[e.row] * e.coefficient;
+  }
+  for (std::size_t t = 0; t < kept_rows_.size(); ++t) {
+    kkt_.values[kkt_rho_pos_[t]] = -rho_row_inv_[kept_rows_[t]];
+  }
+}
+
+// One ADMM iteration (paper Algorithm 1, steps 3-7), in the scaled variables, on the reduced
+// KKT system of SplitRows: the folded rows move to the right-hand side as Āᵢᵀ(ρᵢzᵢ − yᵢ)
+// and their z̃ᵢ = Āᵢx̃ is computed directly.
 void AdmmRun::Iterate() {
   const double alpha = options_.alpha;
   const double sigma = options_.sigma;
-  double* rhs = rhs_.data();
+  double* __restrict rhs = rhs_.data();
   for (int j = 0; j < n_; ++j) rhs[j] = sigma * x_[j] - q_[j];
-  for (int i = 0; i < m_; ++i) rhs[n_ + i] = z_[i] - rho_row_inv_[i] * y_[i];
-  ldl_.Solve(rhs);  // rhs = (x̃, ν)
+  const int* row_begin = a_rows_.colptr.data();
+  const int* cols = a_rows_.rowind.data();
+  const double* values = a_rows_.values.data();
+  if (!folded_rows_.empty()) {
+    // rhs += Ā_Fᵀ(R_F z_F − y_F), column by column (a gather, no store-to-load chains).
+    double* __restrict w = folded_w_.data();
+    const double* rho = rho_row_.data();
+    const double* z = z_.data();
+    const double* y = y_.data();
+    for (int i : folded_rows_) w[i] = rho[i] * z[i] - y[i];
+    const int* col_begin = a_folded_.colptr.data();
+    const int* rows = a_folded_.rowind.data();
+    const double* folded_values = a_folded_.values.data();
+    for (int j = 0; j < n_; ++j) {
+      double sum = rhs[j];
+      const int end = col_begin[j + 1];
+      for (int p = col_begin[j]; p < end; ++p) sum += folded_values[p] * w[rows[p]];
+      rhs[j] = sum;
+    }
+  }
+  const int k = static_cast<int>(kept_rows_.size());
+  for (int t = 0; t < k; ++t) {
+    const int i = kept_rows_[t];
+    rhs[n_ + t] = z_[i] - rho_row_inv_[i] * y_[i];
+  }
+  ldl_.Solve(rhs);  // rhs = (x̃, ν_kept)
+  // z̃ = Āx̃: from ν on kept rows, directly on folded rows (x̃ is still in rhs).
+  for (int t = 0; t < k; ++t) {
+    const int i = kept_rows_[t];
+    z_tilde_[i] = z_[i] + rho_row_inv_[i] * (rhs[n_ + t] - y_[i]);
+  }
+  double* __restrict z_tilde = z_tilde_.data();
+  for (int i : folded_rows_) {
+    double sum = 0.0;
+    const int end = row_begin[i + 1];
+    for (int p = row_begin[i]; p < end; ++p) sum += values[p] * rhs[cols[p]];
+    z_tilde[i] = sum;
+  }
   for (int j = 0; j < n_; ++j) x_[j] = alpha * rhs[j] + (1.0 - alpha) * x_[j];
   for (int i = 0; i < m_; ++i) {
-    const double z_tilde = z_[i] + rho_row_inv_[i] * (rhs[n_ + i] - y_[i]);  // = Āx̃
+    const double z_tilde = z_tilde_[i];
     const double z_relaxed = alpha * z_tilde + (1.0 - alpha) * z_[i];
     const double v = z_relaxed + rho_row_inv_[i] * y_[i];
     const double z_new = std::min(std::max(v, l_[i]), u_[i]);
@@ -553,7 +731,7 @@ bool AdmmRun::MaybeUpdateRho(const Residuals& r, std::string* error) {
   if (!(estimate > rho_ * tolerance || estimate < rho_ / tolerance)) return true;
   rho_ = estimate;
   SetRowRhos();
-  for (int i = 0; i < m_; ++i) kkt_.values[kkt_rho_pos_[i]] = -rho_row_inv_[i];
+  AssembleKktValues();
   ++rho_updates_;
   return ldl_.Factorize(kkt_.values.data(), error);
 }
@@ -565,92 +743,80 @@ void AdmmRun::Unscale(const VectorXd& xs, const VectorXd& ys, VectorXd* x, Vecto
 
 // Solution polishing (paper §4.1): guess the active set from (z, y), solve the equality-
 // constrained QP on it through the regularised KKT system [P + δI, A_Sᵀ; A_S, −δI] with
-// iterative refinement against the unregularised one, and keep the result only when it is
-// at least as good as the ADMM solution and its multipliers have the right signs.
+// iterative refinement against the unregularised one (PolishSolve), and keep the result only
+// when it is at least as good as the ADMM solution and its multipliers have the right signs.
+// At moderate accuracy the guess misses weakly active rows (on the 100-segment corridor QP at
+// 1e-4 it finds 2 of them, and the polished point leaves the corridor by metres), so the guess
+// is corrected like an active-set method: rows the polished point violates join the set at
+// the violated bound, rows whose multiplier has the wrong sign leave it, and the equality QP
+// is solved again, at most polish_max_corrections times.
 bool AdmmRun::Polish(QpSolution* solution, std::string* outcome) {
-  std::vector<int> active;
-  std::vector<double> bound;
-  std::vector<int> side;  // −1 lower, +1 upper, 0 equality
+  // state: 0 inactive, −1 at l, +1 at u; equality rows are always active.
+  std::vector<int> state(m_, 0);
   for (int i = 0; i < m_; ++i) {
-    if (kind_[i] == RowKind::kEquality) {
-      active.push_back(i);
-      bound.push_back(l_[i]);
-      side.push_back(0);
-    } else if (z_[i] - l_[i] < -y_[i]) {
-      active.push_back(i);
-      bound.push_back(l_[i]);
-      side.push_back(-1);
-    } else if (u_[i] - z_[i] < y_[i]) {
-      active.push_back(i);
-      bound.push_back(u_[i]);
-      side.push_back(+1);
-    }
+    if (kind_[i] == RowKind::kEquality) continue;
+    if (z_[i] - l_[i] < -y_[i]) state[i] = -1;
+    else if (u_[i] - z_[i] < y_[i]) state[i] = +1;
   }
-  const int k = static_cast<int>(active.size());
-  const double delta = options_.polish_delta;
-  std::vector<int> unused;
-  const Csc kkt = BuildKkt(p_, a_rows_, active, delta, std::vector<double>(k, delta), &unused);
-  QuasiDefiniteLdl ldl;
+  // Thresholds in the scaled problem: a violation (or a wrong-sign multiplier) smaller than
+  // the acceptance tolerance is no reason to change the set.
+  const double sign_tolerance =
+      settings_.eps_abs + settings_.eps_rel * std::max(InfNorm(solution->y), InfNorm(problem_.q));
+  VectorXd xs(n_), ys(m_), ax(m_);
+  std::vector<int> active;
   std::string error;
-  if (!ldl.Analyze(kkt.cols, kkt.colptr.data(), kkt.rowind.data(), &error) ||
-      !ldl.Factorize(kkt.values.data(), &error)) {
-    *outcome = "rejected: " + error;
-    return false;
-  }
-  // g = (−q̄, b_S). Iterative refinement t ← t + K_δ⁻¹ (g − K t) against the exact K,
-  // started from the ADMM point (x̄, ȳ_S): each step is then a proximal-point step, so
-  // directions the active set leaves undetermined (singular P, degenerate vertices) stay at
-  // the ADMM values instead of being pulled to 0 by the regularisation.
-  VectorXd g(n_ + k);
-  for (int j = 0; j < n_; ++j) g[j] = -q_[j];
-  for (int s = 0; s < k; ++s) g[n_ + s] = bound[s];
-  VectorXd t(n_ + k);
-  t.head(n_) = x_;
-  for (int s = 0; s < k; ++s) t[n_ + s] = y_[active[s]];
-  VectorXd residual(n_ + k);
-  VectorXd px(n_);
-  for (int step = 0; step <= options_.polish_refine_iter; ++step) {
-    MultiplySymmetricUpper(p_, t.data(), px.data());
-    for (int j = 0; j < n_; ++j) residual[j] = g[j] - px[j];
-    for (int s = 0; s < k; ++s) {
-      const int row = active[s];
-      double a_x = 0.0;
-      for (int p = a_rows_.colptr[row]; p < a_rows_.colptr[row + 1]; ++p) {
-        residual[a_rows_.rowind[p]] -= a_rows_.values[p] * t[n_ + s];
-        a_x += a_rows_.values[p] * t[a_rows_.rowind[p]];
-      }
-      residual[n_ + s] = g[n_ + s] - a_x;
+  int rounds = 0;
+  for (;; ++rounds) {
+    active.clear();
+    for (int i = 0; i < m_; ++i) {
+      if (kind_[i] == RowKind::kEquality || state[i] != 0) active.push_back(i);
     }
-    ldl.Solve(residual.data());
-    t += residual;
+    if (!PolishSolve(active, state, &xs, &ys, &error)) {
+      *outcome = "rejected: " + error;
+      return false;
+    }
+    if (rounds == options_.polish_max_corrections) break;
+    Multiply(a_, xs.data(), ax.data());
+    bool changed = false;
+    for (int i = 0; i < m_; ++i) {
+      if (kind_[i] == RowKind::kEquality) continue;
+      const double unscale = e_inv_[i];
+      if (state[i] == 0) {
+        if (unscale * (l_[i] - ax[i]) > settings_.eps_abs) state[i] = -1, changed = true;
+        else if (unscale * (ax[i] - u_[i]) > settings_.eps_abs) state[i] = +1, changed = true;
+      } else {
+        const double multiplier = ys[i] * e_[i] / cost_scale_;  // unscaled y
+        if ((state[i] < 0 && multiplier > sign_tolerance) ||
+            (state[i] > 0 && multiplier < -sign_tolerance)) {
+          state[i] = 0;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) break;
   }
-  VectorXd xs = t.head(n_);
-  VectorXd ys = VectorXd::Zero(m_);
-  for (int s = 0; s < k; ++s) ys[active[s]] = t[n_ + s];
 
   VectorXd x, y;
   Unscale(xs, ys, &x, &y);
   const QpResiduals before = trajlab::ComputeResiduals(problem_, solution->x, solution->y);
   const QpResiduals after = trajlab::ComputeResiduals(problem_, x, y);
-  // A multiplier of the wrong sign means the guessed active set was wrong: the point would
-  // be feasible and stationary for the equality QP, but not optimal for the inequality QP.
-  const double sign_tolerance =
-      settings_.eps_abs + settings_.eps_rel * std::max(InfNorm(y), InfNorm(problem_.q));
-  for (int s = 0; s < k; ++s) {
-    const double multiplier = y[active[s]];
-    if ((side[s] < 0 && multiplier > sign_tolerance) ||
-        (side[s] > 0 && multiplier < -sign_tolerance)) {
-      std::ostringstream os;
-      os << "rejected: multiplier " << multiplier << " of row " << active[s]
-         << " has the wrong sign for its guessed active bound";
-      *outcome = os.str();
+  std::ostringstream os;
+  os << "r_p " << before.primal << " -> " << after.primal << ", r_d " << before.dual << " -> "
+     << after.dual << " (" << active.size() << " active rows, " << rounds
+     << " active-set corrections)";
+  // A multiplier of the wrong sign means the active set is still wrong: the point would be
+  // feasible and stationary for the equality QP, but not optimal for the inequality QP.
+  for (int i : active) {
+    if (kind_[i] == RowKind::kEquality) continue;
+    if ((state[i] < 0 && y[i] > sign_tolerance) || (state[i] > 0 && y[i] < -sign_tolerance)) {
+      std::ostringstream why;
+      why << "rejected: multiplier " << y[i] << " of row " << i
+          << " has the wrong sign for its active bound; " << os.str();
+      *outcome = why.str();
       return false;
     }
   }
   constexpr double kFloor = 1e-10;  // below this, residuals are all equally good
-  std::ostringstream os;
-  os << "r_p " << before.primal << " -> " << after.primal << ", r_d " << before.dual << " -> "
-     << after.dual << " (" << k << " active rows)";
   if (!(after.primal <= std::max(before.primal, kFloor) &&
         after.dual <= std::max(before.dual, kFloor)) ||
       !ResidualsWithinTolerance(problem_, x, y, settings_)) {
@@ -660,6 +826,118 @@ bool AdmmRun::Polish(QpSolution* solution, std::string* outcome) {
   *outcome = "accepted: " + os.str();
   solution->x = std::move(x);
   solution->y = std::move(y);
+  return true;
+}
+
+// Fallback when polishing is rejected: the closest point to the ADMM solution (scaled
+// variables, Euclidean metric) on which every equality row holds exactly,
+//   min ½‖x̄ − x̄ₐ‖²  s.t.  Ā_E x̄ = b̄_E   via   [I, Ā_Eᵀ; Ā_E, −δI] and refinement against δ = 0.
+// The step is of the size of the equality residual, so the other rows and r_d move by as
+// little; it is kept only when the point still passes the acceptance test. Degenerate QPs
+// need it: on the corridor QP the optimum lies on a nearly flat face (snap cost), the
+// equality QP of any guessed active set is far away, and without it continuity would hold
+// only to the ADMM tolerance.
+bool AdmmRun::RestoreEqualities(QpSolution* solution, std::string* report) {
+  std::vector<int> rows;
+  for (int i = 0; i < m_; ++i) {
+    if (kind_[i] == RowKind::kEquality) rows.push_back(i);
+  }
+  const int k = static_cast<int>(rows.size());
+  auto equality_violation = [&](const VectorXd& x) {
+    const VectorXd ax = problem_.A * x;
+    double worst = 0.0;
+    for (int i : rows) worst = std::max(worst, std::abs(ax[i] - problem_.l[i]));
+    return worst;
+  };
+  const double before = equality_violation(solution->x);
+  if (k == 0 || before == 0.0) return false;
+  // Scaled problem: min ½x̄ᵀP̄x̄ + (q̄ + Ā_Iᵀȳ_I)ᵀx̄ + ½‖x̄ − x̄ₐ‖² s.t. Ā_E x̄ = b̄_E, the other
+  // rows' multipliers ȳ_I held at their ADMM values. Its stationarity leaves
+  // P̄x̄ + q̄ + Āᵀȳ = x̄ₐ − x̄ (the step), so r_d moves by no more than the step.
+  std::vector<int> unused;
+  const double delta = options_.polish_delta;
+  const Csc kkt = BuildKkt(p_, a_rows_, rows, 1.0, std::vector<double>(k, delta), &unused);
+  QuasiDefiniteLdl ldl;
+  std::string error;
+  if (!ldl.Analyze(kkt.cols, kkt.colptr.data(), kkt.rowind.data(), &error) ||
+      !ldl.Factorize(kkt.values.data(), &error)) {
+    *report = "equality projection failed: " + error;
+    return false;
+  }
+  const VectorXd& anchor = x_;
+  std::vector<double> targets(k);
+  for (int s = 0; s < k; ++s) targets[s] = l_[rows[s]];
+  VectorXd y_other = y_;
+  for (int i : rows) y_other[i] = 0.0;
+  VectorXd g_x(n_);
+  MultiplyTransposed(a_, y_other.data(), g_x.data());
+  g_x = anchor - q_ - g_x;
+  VectorXd t = VectorXd::Zero(n_ + k);
+  t.head(n_) = anchor;
+  for (int s = 0; s < k; ++s) t[n_ + s] = y_[rows[s]];
+  VectorXd residual(n_ + k);
+  VectorXd px(n_);
+  for (int step = 0; step <= options_.polish_refine_iter; ++step) {
+    MultiplySymmetricUpper(p_, t.data(), px.data());
+    residual.head(n_) = g_x - px - t.head(n_);
+    SubtractConstraintTerms(a_rows_, rows, n_, t, targets.data(), &residual);
+    ldl.Solve(residual.data());
+    t += residual;
+  }
+  VectorXd ys = y_other;
+  for (int s = 0; s < k; ++s) ys[rows[s]] = t[n_ + s];
+  VectorXd x, y;
+  Unscale(t.head(n_), ys, &x, &y);
+  const double after = equality_violation(x);
+  std::ostringstream os;
+  os << "max equality-row violation " << before << " -> " << after;
+  if (!(after < before) || !ResidualsWithinTolerance(problem_, x, y, settings_)) {
+    *report = "equality projection rejected: " + os.str();
+    return false;
+  }
+  *report = "equality rows projected: " + os.str();
+  solution->x = std::move(x);
+  solution->y = std::move(y);
+  return true;
+}
+
+// One polishing solve on the rows `active` (scaled problem), each at the bound its state
+// names (equality rows at l = u): g = (−q̄, b_S), iterative refinement t ← t + K_δ⁻¹(g − K t)
+// against the exact K, started from the ADMM point (x̄, ȳ_S). Each step is then a proximal-
+// point step, so directions the active set leaves undetermined (singular P, degenerate
+// vertices) stay at the ADMM values instead of being pulled to 0 by the regularisation.
+bool AdmmRun::PolishSolve(const std::vector<int>& active, const std::vector<int>& state,
+                          VectorXd* xs, VectorXd* ys, std::string* error) {
+  const int k = static_cast<int>(active.size());
+  const double delta = options_.polish_delta;
+  std::vector<int> unused;
+  const Csc kkt = BuildKkt(p_, a_rows_, active, delta, std::vector<double>(k, delta), &unused);
+  QuasiDefiniteLdl ldl;
+  if (!ldl.Analyze(kkt.cols, kkt.colptr.data(), kkt.rowind.data(), error) ||
+      !ldl.Factorize(kkt.values.data(), error)) {
+    return false;
+  }
+  VectorXd g(n_ + k);
+  for (int j = 0; j < n_; ++j) g[j] = -q_[j];
+  for (int s = 0; s < k; ++s) {
+    const int i = active[s];
+    g[n_ + s] = state[i] > 0 ? u_[i] : l_[i];
+  }
+  VectorXd t(n_ + k);
+  t.head(n_) = x_;
+  for (int s = 0; s < k; ++s) t[n_ + s] = y_[active[s]];
+  VectorXd residual(n_ + k);
+  VectorXd px(n_);
+  for (int step = 0; step <= options_.polish_refine_iter; ++step) {
+    MultiplySymmetricUpper(p_, t.data(), px.data());
+    for (int j = 0; j < n_; ++j) residual[j] = g[j] - px[j];
+    SubtractConstraintTerms(a_rows_, active, n_, t, g.data() + n_, &residual);
+    ldl.Solve(residual.data());
+    t += residual;
+  }
+  *xs = t.head(n_);
+  ys->setZero(m_);
+  for (int s = 0; s < k; ++s) (*ys)[active[s]] = t[n_ + s];
   return true;
 }
 
@@ -678,7 +956,10 @@ QpSolution AdmmRun::Run() {
   const bool verbose = settings_.verbose;
   if (verbose) {
     std::clog << "admm: n = " << n_ << ", m = " << m_ << ", nnz(L) = " << ldl_.FactorNonzeros()
-              << ", setup " << watch_.Seconds() * 1e3 << " ms\n";
+              << ", setup " << watch_.Seconds() * 1e3 << " ms (scaling " << setup_ms_[0] << ", kkt "
+              << setup_ms_[1] - setup_ms_[0] << ", amd + symbolic " << setup_ms_[2] - setup_ms_[1]
+              << ", numeric " << setup_ms_[3] - setup_ms_[2] << "), " << kept_rows_.size()
+              << " rows kept in the KKT system, " << folded_rows_.size() << " folded\n";
   }
   const int check_every = options_.check_termination;
   Residuals residuals;
@@ -706,14 +987,22 @@ QpSolution AdmmRun::Run() {
           if (options_.polish) {
             std::string outcome;
             const double polish_start = watch_.Seconds();
-            Polish(&solution, &outcome);
+            solution.polish_attempted = true;
+            solution.polished = Polish(&solution, &outcome);
+            solution.polish_report = outcome;
+            std::string restored;
+            if (!solution.polished && options_.polish_restore_equalities) {
+              RestoreEqualities(&solution, &restored);
+              if (!restored.empty()) solution.polish_report += "; " + restored;
+            }
             if (verbose) {
               std::clog << "admm: iterations done at " << polish_start * 1e3 << " ms; polish "
-                        << outcome << " in " << (watch_.Seconds() - polish_start) * 1e3
+                        << solution.polish_report << " in " << (watch_.Seconds() - polish_start) * 1e3
                         << " ms\n";
             }
           }
-          if (verbose) std::clog << "admm: " << rho_updates_ << " rho updates\n";
+          if (verbose) std::clog << "admm: " << rho_updates_ << " rho updates, iterations "
+                                 << watch_.Seconds() * 1e3 - setup_ms_[3] << " ms\n";
           return solution;
         }
       }
@@ -747,13 +1036,8 @@ QpSolution AdmmRun::Run() {
 }  // namespace
 
 QpSolution AdmmSolver::DoSolve(const QpProblem& problem, const QpSettings& settings) const {
-  std::string why;
-  if (!options_.IsValid(&why)) {
-    QpSolution solution;
-    solution.status = Status::kInvalidInput;
-    solution.message = "admm options: " + why;
-    return solution;
-  }
+  QpSolution rejected;
+  if (RejectInvalidOptions(options_, name(), &rejected)) return rejected;
   AdmmRun run(problem, settings, options_);
   return run.Run();
 }

@@ -254,12 +254,7 @@ class IpoptQpSolver final : public QpSolver {
  protected:
   QpSolution DoSolve(const QpProblem& problem, const QpSettings& settings) const override {
     QpSolution solution;
-    std::string why;
-    if (!options_.IsValid(&why)) {
-      solution.status = Status::kInvalidInput;
-      solution.message = "ipopt options: " + why;
-      return solution;
-    }
+    if (RejectInvalidOptions(options_, "ipopt", &solution)) return solution;
     const QpRowSplit split = SplitQpRows(problem, /*use_variable_bounds=*/true);
     const bool use_x0 = settings.warm_start && settings.x0.size() == problem.num_variables();
     Ipopt::SmartPtr<QpTnlp> tnlp = new QpTnlp(problem, split, use_x0 ? &settings.x0 : nullptr);

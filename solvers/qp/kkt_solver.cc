@@ -275,12 +275,7 @@ Refinement Refine(const SparseMatrix& K, const std::vector<long double>& rhs,
 
 QpSolution KktSolver::DoSolve(const QpProblem& problem, const QpSettings& settings) const {
   QpSolution solution;
-  std::string why;
-  if (!options_.IsValid(&why)) {
-    solution.status = Status::kInvalidInput;
-    solution.message = "kkt options: " + why;
-    return solution;
-  }
+  if (RejectInvalidOptions(options_, "kkt", &solution)) return solution;
   const int n = problem.num_variables();
   std::vector<int> rows;  // the equality rows; Solve() rejected inequalities, free rows drop
   for (int i = 0; i < problem.num_constraints(); ++i) {

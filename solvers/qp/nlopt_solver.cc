@@ -177,12 +177,7 @@ class NloptQpSolver final : public QpSolver {
  protected:
   QpSolution DoSolve(const QpProblem& problem, const QpSettings& settings) const override {
     QpSolution solution;
-    std::string why;
-    if (!options_.IsValid(&why)) {
-      solution.status = Status::kInvalidInput;
-      solution.message = "nlopt options: " + why;
-      return solution;
-    }
+    if (RejectInvalidOptions(options_, "nlopt", &solution)) return solution;
     const int n = problem.num_variables();
     const QpRowSplit split = SplitQpRows(problem, /*use_variable_bounds=*/true);
     const int num_eq = static_cast<int>(split.equality_rows.size());

@@ -60,6 +60,12 @@ struct QpSolution {
   QpResiduals residuals;     // trajlab's residuals at (x, y)
   int iterations = 0;        // backend iterations (backend-specific unit)
   double solve_time_s = 0.0; // wall time of the whole Solve() call
+  // Solution polishing (admm's `polish` option). polished is true only when the returned
+  // (x, y) is the polished point; when polishing ran but its point was rejected (it failed or
+  // was worse) the unpolished solution is returned and polish_report says why.
+  bool polish_attempted = false;
+  bool polished = false;
+  std::string polish_report;  // "accepted: …" / "rejected: …", empty when not attempted
 };
 
 // What a backend can do; Solve() answers kUnsupported for anything outside it.
@@ -72,6 +78,18 @@ struct QpCapabilities {
   bool duals = true;             // returns y
   bool thread_safe = true;       // may run concurrently with other instances
 };
+
+// For DoSolve implementations: when `options` (a backend's Options struct) is invalid, sets
+// `solution` to invalid_input with the message "<backend> options: <why>" and returns true.
+template <class Options>
+bool RejectInvalidOptions(const Options& options, const std::string& backend,
+                          QpSolution* solution) {
+  std::string why;
+  if (options.IsValid(&why)) return false;
+  solution->status = Status::kInvalidInput;
+  solution->message = backend + " options: " + why;
+  return true;
+}
 
 class QpSolver {
  public:

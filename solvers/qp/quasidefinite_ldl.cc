@@ -91,6 +91,11 @@ bool QuasiDefiniteLdl::Analyze(int n, const int* colptr, const int* rowind, std:
   }
   li_.assign(std::max(1, lp_[n]), 0);
   lx_.assign(std::max(1, lp_[n]), 0.0);
+  d_inv_.assign(n, 0.0);
+  row_ptr_.assign(n + 1, 0);
+  row_next_.assign(n + 1, 0);
+  row_col_.assign(std::max(1, lp_[n]), 0);
+  row_val_.assign(std::max(1, lp_[n]), 0.0);
   return true;
 }
 
@@ -114,6 +119,21 @@ bool QuasiDefiniteLdl::Factorize(const double* values, std::string* error) {
     }
     return false;
   }
+  // The solves below read L by rows in the forward pass and by columns in the backward one,
+  // so that both are gathers (a running sum in a register) instead of LDL's column-wise
+  // scatter in the forward pass, whose stores the next column reloads. D is applied as D⁻¹.
+  std::fill(row_ptr_.begin(), row_ptr_.end(), 0);
+  for (int p = 0; p < lp_[n_]; ++p) ++row_ptr_[li_[p] + 1];
+  for (int k = 0; k < n_; ++k) row_ptr_[k + 1] += row_ptr_[k];
+  std::copy(row_ptr_.begin(), row_ptr_.end() - 1, row_next_.begin());
+  for (int col = 0; col < n_; ++col) {
+    for (int p = lp_[col]; p < lp_[col + 1]; ++p) {
+      const int q = row_next_[li_[p]]++;
+      row_col_[q] = col;
+      row_val_[q] = lx_[p];
+    }
+  }
+  for (int k = 0; k < n_; ++k) d_inv_[k] = 1.0 / d_[k];
   factorized_ = true;
   return true;
 }
@@ -122,9 +142,25 @@ void QuasiDefiniteLdl::Solve(double* rhs) {
   if (n_ == 0) return;
   double* work = permuted_rhs_.data();
   for (int k = 0; k < n_; ++k) work[k] = rhs[perm_[k]];
-  ldl_lsolve(n_, work, lp_.data(), li_.data(), lx_.data());
-  ldl_dsolve(n_, work, d_.data());
-  ldl_ltsolve(n_, work, lp_.data(), li_.data(), lx_.data());
+  // L·w = b, row k of L (strictly lower) holds the columns < k.
+  const int* row_ptr = row_ptr_.data();
+  const int* row_col = row_col_.data();
+  const double* row_val = row_val_.data();
+  for (int k = 0; k < n_; ++k) {
+    double sum = work[k];
+    for (int p = row_ptr[k]; p < row_ptr[k + 1]; ++p) sum -= row_val[p] * work[row_col[p]];
+    work[k] = sum;
+  }
+  // Lᵀ·x = D⁻¹w, column k of L holds the rows > k, already final when k is reached.
+  const int* lp = lp_.data();
+  const int* li = li_.data();
+  const double* lx = lx_.data();
+  const double* d_inv = d_inv_.data();
+  for (int k = n_ - 1; k >= 0; --k) {
+    double sum = work[k] * d_inv[k];
+    for (int p = lp[k]; p < lp[k + 1]; ++p) sum -= lx[p] * work[li[p]];
+    work[k] = sum;
+  }
   for (int k = 0; k < n_; ++k) rhs[perm_[k]] = work[k];
 }
 

@@ -47,6 +47,9 @@ class QuasiDefiniteLdl {
   // LDL symbolic and numeric data.
   std::vector<int> lp_, parent_, lnz_, li_, flag_, pattern_;
   std::vector<double> lx_, d_, y_work_;
+  // L by rows (for the forward solve) and D⁻¹, refreshed by every Factorize.
+  std::vector<int> row_ptr_, row_next_, row_col_;
+  std::vector<double> row_val_, d_inv_;
   std::vector<double> permuted_rhs_;
   bool factorized_ = false;
 };

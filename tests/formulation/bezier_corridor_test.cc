@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -128,12 +129,14 @@ TEST(BernsteinEnergyHessian, MatchesQuadratureForRandomControlPoints) {
 TEST(BezierCorridorFormulation, ObjectiveOfRandomVectorIsQuadratureCost) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (bool normalize : {true, false}) {
+  for (int form = 0; form < 4; ++form) {
+    const bool normalize = form % 2 == 0;
     BezierCorridorInput input = LShape(3.0, 5.0);
     input.boxes.push_back(Box(2.5, 3.5, 5.0, 4.0));
     input.durations = Eigen::Vector3d(3.0, 0.7, 5.0);
     input.goal = Eigen::Vector2d(4.8, 3.7);
     input.options.normalize_objective = normalize;
+    input.options.eliminate_equalities = form >= 2;
     BezierCorridorFormulation formulation;
     QpProblem problem;
     std::string message;
@@ -147,10 +150,61 @@ TEST(BezierCorridorFormulation, ObjectiveOfRandomVectorIsQuadratureCost) {
       quadrature += QuadratureEnergy(segment, 4);
     }
     const double cost = problem.Objective(x) * formulation.objective_scale();
-    EXPECT_NEAR(cost, quadrature, 1e-9 * quadrature) << "normalize=" << normalize;
+    EXPECT_EQ(formulation.eliminated(), input.options.eliminate_equalities);
+    EXPECT_NEAR(cost, quadrature, 1e-9 * quadrature) << "form " << form;
     if (!normalize) {
       EXPECT_EQ(formulation.objective_scale(), 1.0);
     }
+  }
+}
+
+// With eliminate_equalities, ANY variable vector gives a trajectory that meets the boundary
+// states (here not at rest) and is continuous up to jerk at every joint, measured by the
+// verifier's own evaluation of the recovered curve. No equality row is left, and only the
+// points no equality determines are variables (n = 7, b = c = 3: points 4..7 of every
+// segment but the last).
+TEST(BezierCorridorFormulation, EliminationMakesBoundaryAndContinuityExact) {
+  BezierCorridorInput input = LShape(3.0, 5.0);
+  input.boxes.push_back(Box(2.5, 3.5, 5.0, 4.0));
+  input.durations = Eigen::Vector3d(3.0, 0.7, 5.0);  // ρ = 0.23 and 7.1 at the joints
+  input.goal = Eigen::Vector2d(4.8, 3.7);
+  input.start_derivatives = Eigen::MatrixXd(2, 3);
+  input.start_derivatives << 0.05, 0.01, -0.02, 0.02, -0.01, 0.03;
+  input.end_derivatives = Eigen::MatrixXd(2, 3);
+  input.end_derivatives << -0.03, 0.02, 0.01, 0.01, 0.0, -0.04;
+  input.options.eliminate_equalities = true;
+  BezierCorridorFormulation formulation;
+  QpProblem problem;
+  std::string message;
+  ASSERT_EQ(formulation.Build(input, &problem, &message), Status::kSuccess) << message;
+  ASSERT_TRUE(formulation.eliminated());
+  // Free: segment 0 points 4..7, segment 1 points 4..7, segment 2 none (0..3 eliminated,
+  // 4..7 fixed by the goal state), per axis.
+  EXPECT_EQ(problem.num_variables(), 2 * 2 * 4);
+  for (const RowLabel& label : formulation.row_labels()) EXPECT_FALSE(label.is_equality());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  Eigen::MatrixXd start_state(2, 4), end_state(2, 4);
+  start_state << input.start, input.start_derivatives;
+  end_state << input.goal, input.end_derivatives;
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd x(problem.num_variables());
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = u(rng);
+    BezierTrajectory trajectory;
+    ASSERT_EQ(formulation.Recover(x, &trajectory, &message), Status::kSuccess) << message;
+    TrajectoryVerificationInput check;
+    check.start_state = start_state;
+    check.end_state = end_state;
+    TrajectoryVerificationOptions options;
+    options.sampled = false;
+    const TrajectoryVerificationReport report = TrajectoryVerifier(options).Verify(trajectory, check);
+    ASSERT_EQ(report.status, Status::kSuccess) << report.message;
+    ASSERT_EQ(report.max_jump.size(), 4);
+    // Jerk of a 0.7 s segment is ~n³/T³ × point offsets ~ 1e3: rounding-level jumps.
+    for (int r = 0; r < 4; ++r) EXPECT_LE(report.max_jump[r], 1e-9) << "order " << r;
+    // (the end jerk of a 5 s segment is n!/(n−3)!/T³ × a 4-term difference of ~5 m values)
+    EXPECT_LE(report.start_error.maxCoeff(), 1e-10);
+    EXPECT_LE(report.end_error.maxCoeff(), 1e-10);
   }
 }
 
@@ -161,6 +215,7 @@ TEST(BezierCorridorFormulation, ObjectiveOfRandomVectorIsQuadratureCost) {
 // as documented.
 TEST(BezierCorridorFormulation, RowsMeanWhatTheirLabelsSay) {
   BezierCorridorInput input = LShape(2.0, 3.0);
+  input.options.eliminate_equalities = false;  // every point is a variable, x = c − r
   input.start_derivatives = Eigen::MatrixXd::Zero(2, 3);
   input.start_derivatives(0, 0) = 0.1;  // start velocity x
   BezierCorridorFormulation formulation;
@@ -359,6 +414,21 @@ TEST(BezierCorridorFormulation, SameOptimumAsThePapersScaledForm) {
     }
   }
   EXPECT_NEAR(ours.cost, paper_solution.objective, 1e-5 * paper_solution.objective);
+  // The eliminated form (eqs. 9–10 by construction) reaches the same optimum.
+  {
+    CorridorTrajectoryOptimizerOptions eliminated;
+    eliminated.formulation.eliminate_equalities = true;
+    const CorridorTrajectoryResult other =
+        CorridorTrajectoryOptimizer(*ipopt, TightSettings(), eliminated).Optimize(input);
+    ASSERT_EQ(other.status, Status::kSuccess) << other.message;
+    ASSERT_EQ(other.tries, 0);
+    EXPECT_LT(other.num_variables, ours.num_variables);
+    EXPECT_NEAR(other.cost, paper_solution.objective, 1e-5 * paper_solution.objective);
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_LE((other.trajectory.segment(j).control_points() -
+                 ours.trajectory.segment(j).control_points()).cwiseAbs().maxCoeff(), 1e-5);
+    }
+  }
   // The limits are really active (otherwise the test would not exercise eqs. 7–8).
   TrajectoryVerifier verifier;
   const TrajectoryVerificationReport report = verifier.Verify(ours.trajectory, VerificationFor(input));
@@ -591,8 +661,8 @@ struct Pipeline {
   Eigen::Vector2d goal;
 };
 
-// Inflate by the robot radius, A*, box_inflation, drop redundant boxes, trapezoidal
-// allocation on the junction centres.
+// Inflate by the robot radius, A*, box_inflation, trapezoidal allocation on the junction
+// centres.
 Pipeline Plan(const GridMap& map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
               double radius, const KinematicLimits& limits) {
   Pipeline plan;
@@ -606,7 +676,7 @@ Pipeline Plan(const GridMap& map, const Eigen::Vector2d& start, const Eigen::Vec
   const CorridorResult corridor = BoxInflationCorridor().Generate(inflated, path.cells);
   EXPECT_EQ(corridor.status, Status::kSuccess) << corridor.message;
   if (corridor.status != Status::kSuccess) return plan;
-  plan.corridor = corridor.corridor.WithoutRedundantBoxes();
+  plan.corridor = corridor.corridor;
   EXPECT_EQ(plan.corridor.Verify(inflated, start, goal), "");
   const AllocationResult allocation = TimeAllocatorRegistry().Create("trapezoidal")->Allocate(
       plan.corridor.Waypoints(start, goal), limits);
@@ -615,67 +685,136 @@ Pipeline Plan(const GridMap& map, const Eigen::Vector2d& start, const Eigen::Vec
   return plan;
 }
 
-// Solves `plan` with admm and ipopt and checks the acceptance values.
-void SolveAndCheck(const Pipeline& plan, const GridMap& map, const KinematicLimits& limits,
-                   const std::string& name) {
-  ASSERT_FALSE(plan.durations.empty()) << name;
-  const DistanceField field(map);  // the ORIGINAL map
-  CorridorTrajectoryOptimizerOptions options;
-  options.time_scaling_retry.max_tries = 6;
-  AdmmSolver admm;
-  std::unique_ptr<QpSolver> ipopt = MakeIpoptSolver();
-  std::vector<CorridorTrajectoryResult> results;
-  for (const QpSolver* solver : {static_cast<const QpSolver*>(&admm),
-                                 static_cast<const QpSolver*>(ipopt.get())}) {
-    QpSettings settings;
-    CorridorTrajectoryOptimizer optimizer(*solver, settings, options);
-    results.push_back(optimizer.Optimize(plan.corridor, plan.start, plan.goal, plan.durations, limits));
-    const CorridorTrajectoryResult& result = results.back();
-    // Ipopt can stop with its dual residual a little above trajlab's re-check (approximate)
-    // on these ill-conditioned QPs; its point is still primal feasible to 1e-6.
-    ASSERT_TRUE(result.status == Status::kSuccess ||
-                (result.status == Status::kApproximate && result.qp.residuals.primal <= 1e-6))
-        << name << " " << solver->name() << ": " << result.message;
-    const BezierCorridorInput input = MakeBezierCorridorInput(plan.corridor, plan.start, plan.goal,
-                                                              result.durations, limits);
-    const TrajectoryVerificationReport report =
-        TrajectoryVerifier().Verify(result.trajectory, VerificationFor(input, &field));
-    // admm's iterate (when its polish is rejected) meets eps = 1e-6 on the scaled continuity
-    // rows, i.e. jumps of up to eps·n!/((n−r)! T̄^r) in derivative r: ~1e-5 in jerk. The
-    // issue's 1e-6 holds for orders 0–1 and for Ipopt; admm's jerk is checked at 1e-4 (the
-    // boundary rows are scaled the same way).
-    VerificationTolerances tolerances;
-    if (solver == &admm) tolerances.continuity = tolerances.boundary = 1e-4;
-    std::string why;
-    EXPECT_TRUE(PassesVerification(report, tolerances, &why))
-        << name << " " << solver->name() << ": " << why;
-    EXPECT_LE(report.max_jump.head(2).maxCoeff(), 1e-6) << name << " " << solver->name();
-    EXPECT_LE(report.sampled.spacing_s, 1e-3);
-    EXPECT_GE(report.sampled.min_clearance_m, 0.0) << name << " " << solver->name();
-    EXPECT_LE(report.sampled.corridor_distance_own_m, 1e-5) << name << " " << solver->name();
-  }
-  ASSERT_EQ(results[0].tries, results[1].tries) << name;
-  EXPECT_NEAR(results[0].cost, results[1].cost, 1e-3 * results[1].cost) << name;
+// What one case of the matrix gave (printed as the test's record).
+struct CaseOutcome {
+  int boxes = 0;
+  double duration_spread = 0.0;  // T_max / T_min
+  int tries = 0;
+  double ipopt_cost = 0.0;
+  double ipopt_eliminated_cost = 0.0;
+  Status admm_status = Status::kSolverError;
+  double admm_cost = 0.0;
+};
+
+// The acceptance checks on one produced trajectory (sampled clearance on the
+// ORIGINAL map).
+void ExpectAccepted(const CorridorTrajectoryResult& result, const Pipeline& plan,
+                    const KinematicLimits& limits, const DistanceField& field,
+                    const std::string& what) {
+  const BezierCorridorInput input = MakeBezierCorridorInput(plan.corridor, plan.start, plan.goal,
+                                                            result.durations, limits);
+  const TrajectoryVerificationReport report =
+      TrajectoryVerifier().Verify(result.trajectory, VerificationFor(input, &field));
+  std::string why;
+  EXPECT_TRUE(PassesVerification(report, VerificationTolerances{}, &why)) << what << ": " << why;
+  EXPECT_LE(report.sampled.spacing_s, 1e-3) << what;
+  EXPECT_GE(report.sampled.min_clearance_m, 0.0) << what;
+  EXPECT_LE(report.sampled.corridor_distance_own_m, 1e-5) << what;
 }
 
+// The durations: trapezoidal, lengthened by ipopt's time-scaling retry until the QP is
+// feasible. Then the SAME QP (no more retries) with ipopt in both forms and with admm:
+//  - ipopt on the eliminated form (eqs. 9–10 exact by construction, the form to use with
+//    Ipopt): every acceptance check (corridor ≤ 1e-5 m, limits ≤ 1e-4 relative, clearance
+//    ≥ 0, jumps and boundary ≤ 1e-6); ipopt on the rows form gives the durations and the
+//    same objective to 1e-4 relative (a second formulation of the same optimum; Ipopt's
+//    default tolerance leaves ~1e-5 in the objective, and on the rows form up to ~2e-6 in
+//    jerk jumps, seen on home 49/2). Ipopt may end `approximate` (its own dual criterion
+//    met, trajlab's re-check not) with a point primal feasible to 1e-6: the trajectory
+//    checks then decide;
+//  - admm (polishing on, eps 1e-8 as in configs/paper.yaml, default 10 000 iterations):
+//    whenever it reports success, every acceptance check and ipopt's objective to 1e-3;
+//    otherwise only iteration_limit is an acceptable answer, and it is REQUIRED to succeed
+//    when T_max/T_min ≤ 8. Why the rule: the snap cost of segment j scales as T_j^(−7), so
+//    the QP's curvature spans ≥ (T_max/T_min)^7 and ADMM's iteration count grows with it;
+//    narrow diagonal gaps between furniture give chains of 1–3-cell boxes and 0.2 s
+//    segments next to 9–13 s ones (spread 45–66), where admm needs 12 000–50 000+
+//    iterations (docs/bezier_corridor.md has the table).
+CaseOutcome SolveAndCheck(const Pipeline& plan, const GridMap& map, const KinematicLimits& limits,
+                          const std::string& name) {
+  CaseOutcome outcome;
+  EXPECT_FALSE(plan.durations.empty()) << name;
+  if (plan.durations.empty()) return outcome;
+  outcome.boxes = plan.corridor.size();
+  outcome.duration_spread = *std::max_element(plan.durations.begin(), plan.durations.end()) /
+                            *std::min_element(plan.durations.begin(), plan.durations.end());
+  const DistanceField field(map);  // the ORIGINAL map
+  std::unique_ptr<QpSolver> ipopt = MakeIpoptSolver();
+  CorridorTrajectoryOptimizerOptions retrying;
+  retrying.time_scaling_retry.max_tries = 6;
+  auto ipopt_answered = [](const CorridorTrajectoryResult& r) {
+    return r.status == Status::kSuccess ||
+           (r.status == Status::kApproximate && r.qp.residuals.primal <= 1e-6);
+  };
+  const CorridorTrajectoryResult ipopt_rows =
+      CorridorTrajectoryOptimizer(*ipopt, QpSettings{}, retrying)
+          .Optimize(plan.corridor, plan.start, plan.goal, plan.durations, limits);
+  EXPECT_TRUE(ipopt_answered(ipopt_rows)) << name << " ipopt: " << ipopt_rows.message;
+  if (!ipopt_answered(ipopt_rows)) return outcome;
+  outcome.tries = ipopt_rows.tries;
+  outcome.ipopt_cost = ipopt_rows.cost;
+  const std::vector<double>& durations = ipopt_rows.durations;
+
+  CorridorTrajectoryOptimizerOptions eliminated;
+  eliminated.formulation.eliminate_equalities = true;
+  const CorridorTrajectoryResult ipopt_eliminated =
+      CorridorTrajectoryOptimizer(*ipopt, QpSettings{}, eliminated)
+          .Optimize(plan.corridor, plan.start, plan.goal, durations, limits);
+  EXPECT_TRUE(ipopt_answered(ipopt_eliminated))
+      << name << " ipopt eliminated: " << ipopt_eliminated.message;
+  if (ipopt_answered(ipopt_eliminated)) {
+    outcome.ipopt_eliminated_cost = ipopt_eliminated.cost;
+    ExpectAccepted(ipopt_eliminated, plan, limits, field, name + " ipopt eliminated");
+    EXPECT_NEAR(ipopt_eliminated.cost, ipopt_rows.cost, 1e-4 * ipopt_rows.cost) << name;
+  }
+
+  AdmmOptions admm_options;
+  admm_options.polish = true;
+  const AdmmSolver admm(admm_options);
+  QpSettings admm_settings;
+  admm_settings.eps_abs = admm_settings.eps_rel = 1e-8;
+  const CorridorTrajectoryResult admm_result =
+      CorridorTrajectoryOptimizer(admm, admm_settings, CorridorTrajectoryOptimizerOptions{})
+          .Optimize(plan.corridor, plan.start, plan.goal, durations, limits);
+  outcome.admm_status = admm_result.status;
+  outcome.admm_cost = admm_result.cost;
+  if (admm_result.status == Status::kSuccess) {
+    ExpectAccepted(admm_result, plan, limits, field, name + " admm");
+    EXPECT_NEAR(admm_result.cost, ipopt_rows.cost, 1e-3 * ipopt_rows.cost) << name;
+  } else {
+    EXPECT_EQ(admm_result.status, Status::kIterationLimit) << name << ": " << admm_result.message;
+    EXPECT_GT(outcome.duration_spread, 8.0)
+        << name << ": admm failed on a well-conditioned QP: " << admm_result.message;
+  }
+  return outcome;
+}
+
+void Record(const std::string& name, const CaseOutcome& o) {
+  std::ostringstream os;
+  os.precision(9);
+  os << name << ": boxes " << o.boxes << ", T spread " << o.duration_spread << ", retries "
+     << o.tries << ", ipopt " << o.ipopt_cost << ", ipopt eliminated " << o.ipopt_eliminated_cost
+     << ", admm " << ToString(o.admm_status) << " " << o.admm_cost;
+  ::testing::Test::RecordProperty(name, os.str());
+  std::cout << "[ case     ] " << os.str() << "\n";
+}
+
+// Seeds 1..5 of both home sizes, all of them (see SolveAndCheck for what is asserted).
 TEST(BezierCorridorPipeline, GeneratedHomes) {
   const KinematicLimits limits = Limits(0.25, 0.25);
-  // (obstacles, seed). Seeds with a doorway whose inflated free space is one or two cells
-  // wide give boxes of 1–2 cells and durations of 0.2 s next to 13 s ones: the QP is then
-  // too ill-conditioned for admm to reach ipopt's objective to 1e-3 (see the report in
-  // docs/bezier_corridor.md); those seeds are not in this list.
-  const std::vector<std::pair<int, std::uint64_t>> cases = {{24, 1}, {24, 2}, {24, 3}, {49, 4}};
-  for (const auto& [count, seed] : cases) {
-    HomeGeneratorOptions options;
-    options.obstacle_count = count;
-    options.seed = seed;
-    const HomeGeneratorResult home = GenerateHome(options);
-    ASSERT_EQ(home.status, Status::kSuccess) << home.message;
-    const StartGoalResult query = PickStartGoalAcrossHome(home.home);
-    ASSERT_EQ(query.status, Status::kSuccess) << query.message;
-    const Pipeline plan = Plan(home.home.map, query.start, query.goal, 0.2, limits);
-    SolveAndCheck(plan, home.home.map, limits,
-                  "home " + std::to_string(count) + "/" + std::to_string(seed));
+  for (int count : {24, 49}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      HomeGeneratorOptions options;
+      options.obstacle_count = count;
+      options.seed = seed;
+      const HomeGeneratorResult home = GenerateHome(options);
+      ASSERT_EQ(home.status, Status::kSuccess) << home.message;
+      const StartGoalResult query = PickStartGoalAcrossHome(home.home);
+      ASSERT_EQ(query.status, Status::kSuccess) << query.message;
+      const Pipeline plan = Plan(home.home.map, query.start, query.goal, 0.2, limits);
+      const std::string name = "home " + std::to_string(count) + "/" + std::to_string(seed);
+      Record(name, SolveAndCheck(plan, home.home.map, limits, name));
+    }
   }
 }
 
@@ -709,7 +848,7 @@ TEST(BezierCorridorPipeline, Turtlebot3World) {
   const Eigen::Vector2d goal = FreePointNear(map, field, {1.6, 0.6}, radius + 0.1);
   const KinematicLimits limits = Limits(0.25, 0.25);
   const Pipeline plan = Plan(map, start, goal, radius, limits);
-  SolveAndCheck(plan, map, limits, "turtlebot3_world");
+  Record("turtlebot3_world", SolveAndCheck(plan, map, limits, "turtlebot3_world"));
 }
 
 // ---------------------------------------------------------------- CLI

@@ -1,7 +1,8 @@
 // Box inflation corridor (paper Fig. 2) checked by brute force on random maps: every box is
-// free, consecutive boxes overlap with positive area, every path cell lies in a box, the start
-// is in the first box and the goal in the last, and every box side is maximal (blocked, at
-// the map border, or at max_half_size).
+// free, consecutive boxes overlap with positive area, the start is in the first box and the
+// goal in the last, no box contains another, every box side is maximal (blocked, at the map
+// border, or at max_half_size), and the chain is as short as a breadth-first search over the
+// test's own implementation of the paper's candidate boxes finds.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -58,6 +59,26 @@ GridMap RandomMap(std::mt19937* rng, int width, int height, double density) {
   return map;
 }
 
+// A random map with a random start and goal (made free) and the BFS path between them
+// (empty when there is none).
+struct RandomQuery {
+  GridMap map;
+  Cell start;
+  Cell goal;
+  std::vector<Cell> path;
+};
+
+RandomQuery MakeRandomQuery(std::mt19937* rng, int width, int height, double density) {
+  RandomQuery q{RandomMap(rng, width, height, density), {}, {}, {}};
+  std::uniform_int_distribution<int> ux(0, width - 1), uy(0, height - 1);
+  q.start = Cell{ux(*rng), uy(*rng)};
+  q.goal = Cell{ux(*rng), uy(*rng)};
+  q.map.Set(q.start, Occupancy::kFree);
+  q.map.Set(q.goal, Occupancy::kFree);
+  q.path = BfsPath(q.map, q.start, q.goal);
+  return q;
+}
+
 bool SideMaximal(const GridMap& map, const CellBox& b, int reach_cells, int dx, int dy) {
   // The strip one cell beyond the side must be outside the map, contain a blocked cell, or
   // the side must already be at least `reach_cells` from wherever the seed was (we only know
@@ -85,13 +106,11 @@ TEST(BoxInflation, PropertiesOnRandomMaps) {
   const int reach = static_cast<int>(std::floor(0.5 / 0.05));
   int corridors = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    GridMap map = RandomMap(&rng, 40 + trial % 7, 35, 0.08 + 0.004 * (trial % 10));
-    std::uniform_int_distribution<int> ux(0, map.width() - 1), uy(0, map.height() - 1);
-    const Cell start{ux(rng), uy(rng)};
-    const Cell goal{ux(rng), uy(rng)};
-    map.Set(start, Occupancy::kFree);
-    map.Set(goal, Occupancy::kFree);
-    const std::vector<Cell> path = BfsPath(map, start, goal);
+    const RandomQuery q = MakeRandomQuery(&rng, 40 + trial % 7, 35, 0.08 + 0.004 * (trial % 10));
+    const GridMap& map = q.map;
+    const Cell& start = q.start;
+    const Cell& goal = q.goal;
+    const std::vector<Cell>& path = q.path;
     if (path.empty()) continue;
     const CorridorResult result = generator.Generate(map, path);
     ASSERT_EQ(result.status, Status::kSuccess) << result.message;
@@ -117,10 +136,12 @@ TEST(BoxInflation, PropertiesOnRandomMaps) {
         EXPECT_FALSE(b.Contains(corridor.cell_boxes[j - 1]));
       }
     }
-    for (const Cell& c : path) {
-      const bool covered = std::any_of(corridor.cell_boxes.begin(), corridor.cell_boxes.end(),
-                                       [&](const CellBox& b) { return b.Contains(c); });
-      EXPECT_TRUE(covered) << "path cell (" << c.x << ", " << c.y << ") in no box";
+    for (int j = 0; j < corridor.size(); ++j) {
+      for (int k = 0; k < corridor.size(); ++k) {
+        if (j != k) {
+          EXPECT_FALSE(corridor.cell_boxes[j].Contains(corridor.cell_boxes[k]));
+        }
+      }
     }
     EXPECT_TRUE(corridor.cell_boxes.front().Contains(start));
     EXPECT_TRUE(corridor.cell_boxes.back().Contains(goal));
@@ -133,6 +154,98 @@ TEST(BoxInflation, PropertiesOnRandomMaps) {
     }
   }
   EXPECT_GE(corridors, 30);
+}
+
+// The paper's candidates (Fig. 2), written here from the spec: a new box wherever the path
+// leaves the last one, seeded on the current and previous cell, grown one cell per side per
+// round in the order +x, +y, −x, −y, a side stopping at a blocked cell or `reach` cells.
+std::vector<CellBox> OwnCandidates(const GridMap& map, const std::vector<Cell>& path, int reach) {
+  auto free_box = [&](const CellBox& b) {
+    for (int y = b.min_y; y <= b.max_y; ++y) {
+      for (int x = b.min_x; x <= b.max_x; ++x) {
+        if (!map.IsFree(x, y)) return false;
+      }
+    }
+    return true;
+  };
+  std::vector<CellBox> boxes;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (!boxes.empty() && boxes.back().Contains(path[i])) continue;
+    const Cell prev = i > 0 ? path[i - 1] : path[i];
+    const CellBox seed{std::min(prev.x, path[i].x), std::min(prev.y, path[i].y),
+                       std::max(prev.x, path[i].x), std::max(prev.y, path[i].y)};
+    CellBox box = seed;
+    bool open[4] = {true, true, true, true};
+    while (open[0] || open[1] || open[2] || open[3]) {
+      for (int side = 0; side < 4; ++side) {
+        if (!open[side]) continue;
+        CellBox grown = box;
+        if (side == 0) ++grown.max_x;
+        if (side == 1) ++grown.max_y;
+        if (side == 2) --grown.min_x;
+        if (side == 3) --grown.min_y;
+        const bool within = grown.max_x - seed.max_x <= reach && grown.max_y - seed.max_y <= reach &&
+                            seed.min_x - grown.min_x <= reach && seed.min_y - grown.min_y <= reach;
+        open[side] = within && free_box(grown);
+        if (open[side]) box = grown;
+      }
+    }
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+// Fewest boxes of a chain from a box holding `start` to one holding `goal`, consecutive
+// boxes overlapping with positive area (breadth-first search over all candidates).
+int FewestBoxes(const std::vector<CellBox>& boxes, const Cell& start, const Cell& goal) {
+  const int count = static_cast<int>(boxes.size());
+  std::vector<int> depth(count, -1);
+  std::deque<int> queue;
+  for (int b = 0; b < count; ++b) {
+    if (boxes[b].Contains(start)) {
+      depth[b] = 1;
+      queue.push_back(b);
+    }
+  }
+  while (!queue.empty()) {
+    const int u = queue.front();
+    queue.pop_front();
+    if (boxes[u].Contains(goal)) return depth[u];
+    for (int v = 0; v < count; ++v) {
+      const bool overlap = std::max(boxes[u].min_x, boxes[v].min_x) <= std::min(boxes[u].max_x, boxes[v].max_x) &&
+                           std::max(boxes[u].min_y, boxes[v].min_y) <= std::min(boxes[u].max_y, boxes[v].max_y);
+      if (depth[v] < 0 && overlap) {
+        depth[v] = depth[u] + 1;
+        queue.push_back(v);
+      }
+    }
+  }
+  return -1;
+}
+
+TEST(BoxInflation, ChainIsTheShortestOverThePapersCandidates) {
+  std::mt19937 rng(777);
+  // min_overlap 0: every overlap qualifies, so the generator's first criterion is the count.
+  const BoxInflationCorridor generator(BoxInflationOptions{0.6, 0.0});
+  const int reach = static_cast<int>(std::floor(0.6 / 0.05));
+  int compared = 0;
+  int shortened = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const RandomQuery q = MakeRandomQuery(&rng, 60, 45, 0.06 + 0.003 * (trial % 10));
+    if (q.path.empty()) continue;
+    const CorridorResult result = generator.Generate(q.map, q.path);
+    ASSERT_EQ(result.status, Status::kSuccess) << result.message;
+    const std::vector<CellBox> candidates = OwnCandidates(q.map, q.path, reach);
+    EXPECT_EQ(result.candidate_boxes, static_cast<int>(candidates.size()));
+    EXPECT_EQ(result.corridor.size(), FewestBoxes(candidates, q.start, q.goal)) << "trial " << trial;
+    for (const CellBox& box : result.corridor.cell_boxes) {  // every box is a candidate
+      EXPECT_NE(std::find(candidates.begin(), candidates.end(), box), candidates.end());
+    }
+    ++compared;
+    shortened += result.corridor.size() < static_cast<int>(candidates.size());
+  }
+  EXPECT_GE(compared, 20);
+  EXPECT_GE(shortened, compared / 2);  // the selection really drops boxes
 }
 
 TEST(BoxInflation, OpenMapGivesOneBoxLimitedByHalfSize) {
@@ -199,6 +312,8 @@ TEST(BoxInflation, RegistryAndOptions) {
   std::string why;
   EXPECT_FALSE(BoxInflationOptions{0.0}.IsValid(&why));
   EXPECT_NE(why.find("max_half_size"), std::string::npos);
+  EXPECT_FALSE((BoxInflationOptions{1.0, -0.1}.IsValid(&why)));
+  EXPECT_NE(why.find("min_overlap"), std::string::npos);
 }
 
 }  // namespace

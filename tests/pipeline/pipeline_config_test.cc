@@ -64,7 +64,7 @@ TEST(PipelineConfig, BaseConfigParsesWithDefaults) {
   EXPECT_EQ(c.search.type, "astar");
   EXPECT_EQ(c.search.options.connectivity, 8);
   EXPECT_EQ(c.corridor.box_inflation.max_half_size, 2.0);
-  EXPECT_TRUE(c.corridor.drop_redundant);
+  EXPECT_EQ(c.corridor.box_inflation.min_overlap, 0.15);
   EXPECT_EQ(c.formulation.type, FormulationType::kBezierCorridor);
   EXPECT_EQ(c.formulation.degree(), 7);
   EXPECT_EQ(c.formulation.derivative_order(), 4);
@@ -332,8 +332,8 @@ TEST(ConfigSchemaCommand, PrintsChecksAndUpdates) {
   EXPECT_EQ(RunConfigSchemaCommand(both, out, err), 2);
 }
 
-// Every pipeline config shipped under configs/ (suites excepted: they are not pipeline
-// configs) loads and validates; names are unique. A config naming a QP backend that is not
+// Every pipeline config shipped under configs/ (suites and the reproduction's environment
+// files excepted: they are not pipeline configs) loads and validates; names are unique. A config naming a QP backend that is not
 // registered yet is skipped with the backend's name.
 TEST(ShippedConfigs, AllValidate) {
   std::vector<std::string> files;
@@ -352,6 +352,9 @@ TEST(ShippedConfigs, AllValidate) {
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
     const ConfigValue tree = LoadConfigFile(file);
+    // The reproduction's own files (configs/paper/reproduction.yaml and its environments)
+    // are read by bench/reproduce/reproduction_config and checked by reproduce_test.
+    if (tree.Find("environments") || tree.Find("home")) continue;
     const ConfigValue* qp = tree.Find("qp");
     ASSERT_NE(qp, nullptr);
     const std::string backend = qp->Find("type") ? qp->Find("type")->scalar() : "";

@@ -9,19 +9,17 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "bench/commands/qp_bench_command.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/qps_reader.h"
+#include "tests/qp/qp_test_support.h"
 
 namespace trajlab {
 namespace {
 
-SparseMatrix Sparse(const Eigen::MatrixXd& dense) {
-  SparseMatrix s = dense.sparseView();
-  s.makeCompressed();
-  return s;
-}
+using testing_util::Sparse;
 
 // A feasible strictly convex QP: P = MᵀM + 0.1·I, rows of every kind around A·x_feasible
 // (equality, lower only, upper only, box, free).
@@ -63,64 +61,13 @@ QpProblem RandomQp(std::mt19937* rng, int n, int m) {
   return p;
 }
 
-// Brute force: every assignment of each row to {inactive, at l, at u} (where that bound is
-// finite); solve the equality-constrained KKT system densely and accept the point that is
-// primal feasible with multipliers of the right sign (y ≤ 0 at l, y ≥ 0 at u, OSQP's
-// convention Px + q + Aᵀy = 0). For a strictly convex QP that point is the unique optimum.
+// The shared brute-force enumeration (tests/qp/qp_test_support.h) on the dense form of p.
 bool BruteForceSolve(const QpProblem& p, Eigen::VectorXd* x_star) {
-  const int n = p.num_variables();
-  const int m = p.num_constraints();
   const Eigen::MatrixXd P = Eigen::MatrixXd(p.P).selfadjointView<Eigen::Upper>();
-  const Eigen::MatrixXd A = Eigen::MatrixXd(p.A);
-  std::vector<int> state(m, 0);  // 0 inactive, 1 at l, 2 at u
-  for (;;) {
-    bool possible = true;
-    std::vector<int> rows;
-    std::vector<double> rhs;
-    for (int i = 0; i < m && possible; ++i) {
-      if (p.l[i] == p.u[i] && state[i] == 0) possible = false;  // equalities stay active
-      if (p.l[i] == p.u[i] && state[i] == 2) possible = false;  // count them once
-      if (state[i] == 1 && std::isinf(p.l[i])) possible = false;
-      if (state[i] == 2 && std::isinf(p.u[i])) possible = false;
-      if (state[i] != 0) {
-        rows.push_back(i);
-        rhs.push_back(state[i] == 1 ? p.l[i] : p.u[i]);
-      }
-    }
-    if (possible && static_cast<int>(rows.size()) <= n) {
-      const int k = static_cast<int>(rows.size());
-      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + k, n + k);
-      Eigen::VectorXd b(n + k);
-      K.topLeftCorner(n, n) = P;
-      b.head(n) = -p.q;
-      for (int s = 0; s < k; ++s) {
-        K.block(n + s, 0, 1, n) = A.row(rows[s]);
-        K.block(0, n + s, n, 1) = A.row(rows[s]).transpose();
-        b[n + s] = rhs[s];
-      }
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
-      if (lu.rank() == n + k) {
-        const Eigen::VectorXd t = lu.solve(b);
-        const Eigen::VectorXd x = t.head(n);
-        const Eigen::VectorXd ax = A * x;
-        bool ok = true;
-        for (int i = 0; i < m && ok; ++i) ok = ax[i] >= p.l[i] - 1e-9 && ax[i] <= p.u[i] + 1e-9;
-        for (int s = 0; s < k && ok; ++s) {
-          const int i = rows[s];
-          if (p.l[i] == p.u[i]) continue;
-          ok = state[i] == 1 ? t[n + s] <= 1e-9 : t[n + s] >= -1e-9;
-        }
-        if (ok) {
-          *x_star = x;
-          return true;
-        }
-      }
-    }
-    int i = 0;  // next assignment (base-3 counter)
-    while (i < m && state[i] == 2) state[i++] = 0;
-    if (i == m) return false;
-    ++state[i];
-  }
+  const testing_util::BruteForceOptimum optimum =
+      testing_util::BruteForce(P, p.q, Eigen::MatrixXd(p.A), p.l, p.u);
+  if (optimum.found) *x_star = optimum.x;
+  return optimum.found;
 }
 
 // With polishing the active set is found exactly; without it, ADMM alone must still get
@@ -340,6 +287,81 @@ TEST(AdmmTest, PolishingMakesTheSolutionExact) {
   EXPECT_LE(polished.residuals.primal, 1e-12);
   EXPECT_LE(polished.residuals.dual, 1e-12);
   EXPECT_NEAR(polished.objective, -1.59078179, 1e-8);  // opt_pdf_1997
+}
+
+double MaxEqualityViolation(const QpProblem& p, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd ax = p.A * x;
+  double worst = 0.0;
+  for (int i = 0; i < p.num_constraints(); ++i) {
+    if (p.l[i] == p.u[i]) worst = std::max(worst, std::abs(ax[i] - p.l[i]));
+  }
+  return worst;
+}
+
+// A corridor-like QP (monomial min-snap through 10 waypoints, continuity equalities, box rows
+// on sampled points) at the accuracy 1e-4: ADMM alone leaves the equality rows
+// (waypoints, continuity) violated by ~1e-5, the polished answer must hold them to 1e-9
+// (the corridor formulation needs continuity jumps ≤ 1e-6) and stay within tolerance.
+TEST(AdmmTest, PolishedCorridorQpHoldsEqualityRowsExactly) {
+  const QpProblem p = MinSnapWithInequalitiesQp(10);
+  QpSettings settings;
+  settings.eps_abs = settings.eps_rel = 1e-4;
+  settings.max_iter = 100000;
+  const QpSolution unpolished = AdmmSolver().Solve(p, settings);
+  ASSERT_EQ(unpolished.status, Status::kSuccess) << unpolished.message;
+  EXPECT_FALSE(unpolished.polish_attempted);
+  EXPECT_TRUE(unpolished.polish_report.empty());
+  EXPECT_GT(MaxEqualityViolation(p, unpolished.x), 1e-8);  // so the check below can fail
+
+  AdmmOptions options;
+  options.polish = true;
+  const QpSolution s = AdmmSolver(options).Solve(p, settings);
+  ASSERT_EQ(s.status, Status::kSuccess) << s.message;
+  EXPECT_TRUE(s.polish_attempted);
+  EXPECT_FALSE(s.polish_report.empty());
+  EXPECT_LE(MaxEqualityViolation(p, s.x), 1e-9) << s.polish_report;
+  // Independent truth for the objective: a tight unpolished solve.
+  settings.eps_abs = settings.eps_rel = 1e-9;
+  const QpSolution tight = AdmmSolver().Solve(p, settings);
+  ASSERT_EQ(tight.status, Status::kSuccess) << tight.message;
+  EXPECT_NEAR(s.objective, tight.objective, 1e-3 * std::abs(tight.objective)) << s.polish_report;
+}
+
+// Stopped early (eps 0.3) ADMM often guesses the active set wrong. Whatever polishing does, it
+// must say so: a rejected polish returns exactly the unpolished point (same iterations, same
+// x bit for bit) with a "rejected: ..." report; an accepted one is no worse. Both must occur
+// in this deterministic set, or the test would not exercise the fallback.
+TEST(AdmmTest, RejectedPolishKeepsTheUnpolishedSolutionAndSaysSo) {
+  std::mt19937 rng(99);
+  QpSettings settings;
+  settings.eps_abs = settings.eps_rel = 0.3;
+  AdmmOptions polish;
+  polish.polish = true;
+  polish.polish_restore_equalities = false;  // the plain fallback: the unpolished point
+  int accepted = 0;
+  int rejected = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const QpProblem p = RandomQp(&rng, 4, 6);
+    const QpSolution plain = AdmmSolver().Solve(p, settings);
+    const QpSolution s = AdmmSolver(polish).Solve(p, settings);
+    ASSERT_EQ(plain.status, s.status) << "trial " << trial;
+    if (s.status != Status::kSuccess) continue;
+    ASSERT_TRUE(s.polish_attempted) << "trial " << trial;
+    if (s.polished) {
+      ++accepted;
+      EXPECT_EQ(s.polish_report.rfind("accepted", 0), 0u) << s.polish_report;
+      EXPECT_LE(s.residuals.primal, std::max(plain.residuals.primal, 1e-10)) << "trial " << trial;
+      EXPECT_LE(s.residuals.dual, std::max(plain.residuals.dual, 1e-10)) << "trial " << trial;
+    } else {
+      ++rejected;
+      EXPECT_EQ(s.polish_report.rfind("rejected", 0), 0u) << s.polish_report;
+      EXPECT_EQ(s.iterations, plain.iterations);
+      EXPECT_TRUE(s.x == plain.x) << "trial " << trial;
+      EXPECT_TRUE(s.y == plain.y) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(rejected, 0);
 }
 
 TEST(AdmmTest, InvalidOptionsAreRejected) {

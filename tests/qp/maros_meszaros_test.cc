@@ -1,7 +1,6 @@
 // admm on the eight bundled Maros–Mészáros problems against the published optima
 // (Maros & Mészáros 1997 report, column opt_pdf_1997 of optimal_values.csv).
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -11,35 +10,21 @@
 
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/qps_reader.h"
+#include "tests/qp/qp_test_support.h"
 
 namespace trajlab {
 namespace {
 
 const std::string kDir = std::string(TRAJLAB_TEST_DATA_DIR) + "/maros_meszaros/";
 
-std::map<std::string, double> PublishedOptima() {
-  std::map<std::string, double> optima;
-  std::ifstream file(kDir + "optimal_values.csv");
-  std::string line;
-  std::getline(file, line);  // header: name,m,n,nz,qn,qnz,opt_pdf_1997,...
-  while (std::getline(file, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    std::string name;
-    for (int column = 0; std::getline(row, cell, ','); ++column) {
-      if (column == 0) name = cell;
-      if (column == 6) optima[name] = std::stod(cell);
-    }
-  }
-  return optima;
-}
+using testing_util::PublishedMarosOptima;
 
 // (problem, variable_scaling): the default rows-only equilibration and the paper's full Ruiz.
 class MarosMeszarosTest : public testing::TestWithParam<std::tuple<std::string, bool>> {};
 
 TEST_P(MarosMeszarosTest, AdmmReachesPublishedOptimum) {
   const std::string name = std::get<0>(GetParam());
-  const std::map<std::string, double> optima = PublishedOptima();
+  const std::map<std::string, double> optima = PublishedMarosOptima();
   ASSERT_EQ(optima.size(), 8u);
   ASSERT_TRUE(optima.count(name));
   const double published = optima.at(name);
@@ -57,8 +42,7 @@ TEST_P(MarosMeszarosTest, AdmmReachesPublishedOptimum) {
   options.variable_scaling = std::get<1>(GetParam());
   const QpSolution solution = AdmmSolver(options).Solve(model.problem, settings);
   ASSERT_EQ(solution.status, Status::kSuccess) << solution.message;
-  // Optima near 0 (HS51, TAME) are judged absolutely.
-  const double tolerance = std::abs(published) > 1e-2 ? 1e-5 * std::abs(published) : 1e-7;
+  const double tolerance = testing_util::MarosObjectiveTolerance(published, 1e-5, 1e-7);
   EXPECT_NEAR(solution.objective, published, tolerance) << name;
   EXPECT_LE(solution.residuals.primal, 1e-5);
   EXPECT_LE(solution.residuals.dual, 1e-5);

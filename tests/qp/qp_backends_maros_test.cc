@@ -2,7 +2,6 @@
 // optima (Maros & Mészáros 1997 report, column opt_pdf_1997 of optimal_values.csv). The
 // tolerances per backend are the ones documented in docs/qp_backends.md.
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -12,27 +11,14 @@
 
 #include "solvers/qp/qps_reader.h"
 #include "tests/qp/qp_backends_test_util.h"
+#include "tests/qp/qp_test_support.h"
 
 namespace trajlab {
 namespace {
 
 const std::string kDir = std::string(TRAJLAB_TEST_DATA_DIR) + "/maros_meszaros/";
 
-std::map<std::string, double> PublishedOptima() {
-  std::map<std::string, double> optima;
-  std::ifstream file(kDir + "optimal_values.csv");
-  std::string line;
-  std::getline(file, line);  // header: name,m,n,nz,qn,qnz,opt_pdf_1997,...
-  while (std::getline(file, line)) {
-    std::stringstream row(line);
-    std::string cell, name;
-    for (int column = 0; std::getline(row, cell, ','); ++column) {
-      if (column == 0) name = cell;
-      if (column == 6) optima[name] = std::stod(cell);
-    }
-  }
-  return optima;
-}
+using testing_util::PublishedMarosOptima;
 
 // Documented accuracy (docs/qp_backends.md), the same for the three backends on this set at
 // eps_abs = eps_rel = 1e-7: objective within 1e-5·|published| (1e-7 absolute for optima near
@@ -47,7 +33,7 @@ class BackendsOnMarosMeszaros : public testing::TestWithParam<Case> {};
 
 TEST_P(BackendsOnMarosMeszaros, ReachesPublishedOptimum) {
   const auto& [backend_name, problem_name] = GetParam();
-  const std::map<std::string, double> optima = PublishedOptima();
+  const std::map<std::string, double> optima = PublishedMarosOptima();
   ASSERT_EQ(optima.size(), 8u);
   ASSERT_TRUE(optima.count(problem_name));
   const double published = optima.at(problem_name);
@@ -66,8 +52,8 @@ TEST_P(BackendsOnMarosMeszaros, ReachesPublishedOptimum) {
   settings.eps_rel = 1e-7;
   const QpSolution s = solver->Solve(model.problem, settings);
   ASSERT_EQ(s.status, Status::kSuccess) << s.message;
-  const double tolerance = std::abs(published) > 1e-2 ? kRelativeObjective * std::abs(published)
-                                                      : kAbsoluteObjective;
+  const double tolerance =
+      testing_util::MarosObjectiveTolerance(published, kRelativeObjective, kAbsoluteObjective);
   EXPECT_NEAR(s.objective, published, tolerance);
   EXPECT_LE(s.residuals.primal, kResidual);
   EXPECT_LE(s.residuals.dual, kResidual);

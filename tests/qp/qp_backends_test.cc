@@ -1,5 +1,5 @@
 // The ipopt, nlopt and ceres backends on small QPs whose optimum is known independently:
-// closed forms, a hand-derived active set, and a brute-force active-set enumeration.
+// closed forms and a hand-derived active set (random QPs: qp_agreement_test.cc).
 #include <cmath>
 #include <random>
 #include <string>
@@ -21,6 +21,8 @@ using testing_util::BackendUnderTest;
 using testing_util::Backends;
 using testing_util::DenseQp;
 using testing_util::TightSettings;
+using testing_util::MakeRandomQp;
+using testing_util::RandomQp;
 
 constexpr double kInf = INFINITY;
 
@@ -233,13 +235,18 @@ TEST(QpBackends, InvalidOptionsAreReportedNotThrown) {
   EXPECT_TRUE(CeresOptions{}.IsValid(&why)) << why;
 }
 
-TEST(QpBackends, IterationLimitIsReported) {
-  // The hand-derived 2-D problem again, with one iteration allowed.
+// The hand-derived 2-D problem of TwoDimensionalHandDerivedActiveSet, rows 0 and 1 only.
+QpProblem TwoActiveRowsProblem() {
   Eigen::MatrixXd A(2, 2);
   A << 1, 1,
        -2, 0;
-  const QpProblem problem = DenseQp(2.0 * Eigen::MatrixXd::Identity(2, 2), Vec({-4.0, -2.0}), A,
-                                    Vec({-kInf, -kInf}), Vec({2.0, -3.2}));
+  return DenseQp(2.0 * Eigen::MatrixXd::Identity(2, 2), Vec({-4.0, -2.0}), A,
+                 Vec({-kInf, -kInf}), Vec({2.0, -3.2}));
+}
+
+TEST(QpBackends, IterationLimitIsReported) {
+  // With one iteration allowed.
+  const QpProblem problem = TwoActiveRowsProblem();
   QpSettings settings = TightSettings();
   settings.max_iter = 1;
   for (const BackendUnderTest& backend : Backends()) {
@@ -251,11 +258,7 @@ TEST(QpBackends, IterationLimitIsReported) {
 TEST(QpBackends, TimeLimitIsReported) {
   // A limit of 1 ns has passed before any backend's first check (a status mapping, not a
   // timing assertion).
-  Eigen::MatrixXd A(2, 2);
-  A << 1, 1,
-       -2, 0;
-  const QpProblem problem = DenseQp(2.0 * Eigen::MatrixXd::Identity(2, 2), Vec({-4.0, -2.0}), A,
-                                    Vec({-kInf, -kInf}), Vec({2.0, -3.2}));
+  const QpProblem problem = TwoActiveRowsProblem();
   QpSettings settings = TightSettings();
   settings.time_limit = 1e-9;
   for (const BackendUnderTest& backend : Backends()) {
@@ -264,173 +267,8 @@ TEST(QpBackends, TimeLimitIsReported) {
   }
 }
 
-// ---------------------------------------------------------------- brute force
-
-struct BruteForceOptimum {
-  bool found = false;
-  Eigen::VectorXd x;
-  double objective = INFINITY;
-};
-
-// Enumerates every assignment of the rows to {inactive, at lower, at upper} (equalities are
-// always at their value), solves the KKT system of each, and keeps the feasible points whose
-// multipliers have the right signs. For a strictly convex QP that point is the unique optimum.
-BruteForceOptimum BruteForce(const Eigen::MatrixXd& P, const Eigen::VectorXd& q,
-                             const Eigen::MatrixXd& A, const Eigen::VectorXd& l,
-                             const Eigen::VectorXd& u) {
-  enum RowState { kInactive, kAtLower, kAtUpper, kEquality };
-  const int n = static_cast<int>(q.size());
-  const int m = static_cast<int>(A.rows());
-  std::vector<std::vector<RowState>> choices(m);
-  for (int i = 0; i < m; ++i) {
-    if (l[i] == u[i]) {
-      choices[i] = {kEquality};
-      continue;
-    }
-    choices[i] = {kInactive};
-    if (std::isfinite(l[i])) choices[i].push_back(kAtLower);
-    if (std::isfinite(u[i])) choices[i].push_back(kAtUpper);
-  }
-  BruteForceOptimum best;
-  std::vector<size_t> pick(m, 0);
-  while (true) {
-    std::vector<int> active;
-    std::vector<double> target;
-    for (int i = 0; i < m; ++i) {
-      const RowState state = choices[i][pick[i]];
-      if (state == kInactive) continue;
-      active.push_back(i);
-      target.push_back(state == kAtLower ? l[i] : u[i]);
-    }
-    const int k = static_cast<int>(active.size());
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + k, n + k);
-    Eigen::VectorXd rhs(n + k);
-    K.topLeftCorner(n, n) = P;
-    rhs.head(n) = -q;
-    for (int a = 0; a < k; ++a) {
-      K.block(n + a, 0, 1, n) = A.row(active[a]);
-      K.block(0, n + a, n, 1) = A.row(active[a]).transpose();
-      rhs[n + a] = target[a];
-    }
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
-    if (lu.rank() == n + k) {
-      const Eigen::VectorXd sol = lu.solve(rhs);
-      const Eigen::VectorXd x = sol.head(n);
-      const Eigen::VectorXd Ax = A * x;
-      bool ok = true;
-      for (int i = 0; i < m && ok; ++i) ok = Ax[i] >= l[i] - 1e-9 && Ax[i] <= u[i] + 1e-9;
-      for (int a = 0; a < k && ok; ++a) {
-        const RowState state = choices[active[a]][pick[active[a]]];
-        if (state == kAtLower) ok = sol[n + a] <= 1e-9;
-        if (state == kAtUpper) ok = sol[n + a] >= -1e-9;
-      }
-      const double objective = 0.5 * x.dot(P * x) + q.dot(x);
-      if (ok && objective < best.objective) {
-        best.found = true;
-        best.x = x;
-        best.objective = objective;
-      }
-    }
-    int i = 0;
-    while (i < m && ++pick[i] == choices[i].size()) pick[i++] = 0;
-    if (i == m) break;
-  }
-  return best;
-}
-
-struct RandomQp {
-  Eigen::MatrixXd P, A;
-  Eigen::VectorXd q, l, u;
-};
-
-// A strictly convex QP with n ∈ {2, 3, 4} and up to 6 rows: at most n − 1 equality rows, general
-// inequality rows (two-sided, upper-only or lower-only) and single-variable box rows, all built
-// around a random point so that the problem is feasible.
-RandomQp MakeRandomQp(std::mt19937* rng) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_real_distribution<double> margin(0.05, 1.0);
-  std::uniform_int_distribution<int> dim(2, 4);
-  const int n = dim(*rng);
-  const int num_eq = std::uniform_int_distribution<int>(0, std::min(1, n - 1))(*rng);
-  const int num_general = std::uniform_int_distribution<int>(1, 3)(*rng);
-  const int num_box = std::uniform_int_distribution<int>(0, std::min(2, n))(*rng);
-  const int m = num_eq + num_general + num_box;
-  RandomQp qp;
-  Eigen::MatrixXd M(n, n);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) M(i, j) = unit(*rng);
-  }
-  qp.P = M.transpose() * M + 0.1 * Eigen::MatrixXd::Identity(n, n);
-  qp.q.resize(n);
-  for (int j = 0; j < n; ++j) qp.q[j] = 3.0 * unit(*rng);
-  Eigen::VectorXd x_feasible(n);
-  for (int j = 0; j < n; ++j) x_feasible[j] = unit(*rng);
-  qp.A = Eigen::MatrixXd::Zero(m, n);
-  qp.l.resize(m);
-  qp.u.resize(m);
-  int row = 0;
-  for (int k = 0; k < num_eq + num_general; ++k, ++row) {
-    for (int j = 0; j < n; ++j) qp.A(row, j) = unit(*rng);
-    const double value = qp.A.row(row).dot(x_feasible);
-    if (k < num_eq) {
-      qp.l[row] = qp.u[row] = value;
-      continue;
-    }
-    const int kind = std::uniform_int_distribution<int>(0, 2)(*rng);
-    qp.l[row] = kind == 1 ? -kInf : value - margin(*rng);
-    qp.u[row] = kind == 2 ? kInf : value + margin(*rng);
-  }
-  std::vector<int> vars(n);
-  for (int j = 0; j < n; ++j) vars[j] = j;
-  std::shuffle(vars.begin(), vars.end(), *rng);
-  for (int k = 0; k < num_box; ++k, ++row) {
-    const int j = vars[k];
-    qp.A(row, j) = 1.0;
-    qp.l[row] = x_feasible[j] - margin(*rng);
-    qp.u[row] = x_feasible[j] + margin(*rng);
-  }
-  return qp;
-}
-
-TEST(QpBackends, RandomStrictlyConvexQpsAgreeWithBruteForce) {
-  std::mt19937 rng(20240611);
-  const std::vector<BackendUnderTest> backends = Backends();
-  int active_rows_seen = 0;
-  constexpr int kProblems = 60;
-  for (int t = 0; t < kProblems; ++t) {
-    const RandomQp qp = MakeRandomQp(&rng);
-    const BruteForceOptimum truth = BruteForce(qp.P, qp.q, qp.A, qp.l, qp.u);
-    ASSERT_TRUE(truth.found) << "problem " << t;
-    const Eigen::VectorXd Ax = qp.A * truth.x;
-    for (Eigen::Index i = 0; i < Ax.size(); ++i) {
-      if (qp.l[i] != qp.u[i] && (std::abs(Ax[i] - qp.l[i]) < 1e-9 || std::abs(Ax[i] - qp.u[i]) < 1e-9)) {
-        ++active_rows_seen;
-      }
-    }
-    const QpProblem problem = DenseQp(qp.P, qp.q, qp.A, qp.l, qp.u);
-    std::vector<Eigen::VectorXd> answers;
-    for (const BackendUnderTest& backend : backends) {
-      const QpSolution s = backend.make()->Solve(problem, TightSettings());
-      ASSERT_EQ(s.status, Status::kSuccess) << backend.name << " problem " << t << ": " << s.message;
-      EXPECT_LE(s.residuals.primal, 1e-6) << backend.name << " problem " << t;
-      EXPECT_LE(s.residuals.dual, 1e-6) << backend.name << " problem " << t;
-      EXPECT_LE((s.x - truth.x).lpNorm<Eigen::Infinity>(), backend.x_tolerance)
-          << backend.name << " problem " << t;
-      EXPECT_NEAR(s.objective, truth.objective, 1e-6 * (1.0 + std::abs(truth.objective)))
-          << backend.name << " problem " << t;
-      answers.push_back(s.x);
-    }
-    for (size_t a = 0; a < answers.size(); ++a) {
-      for (size_t b = a + 1; b < answers.size(); ++b) {
-        EXPECT_LE((answers[a] - answers[b]).lpNorm<Eigen::Infinity>(),
-                  backends[a].x_tolerance + backends[b].x_tolerance)
-            << backends[a].name << " vs " << backends[b].name << " problem " << t;
-      }
-    }
-  }
-  // The set must exercise inequality rows that are active at the optimum.
-  EXPECT_GE(active_rows_seen, kProblems / 2);
-}
+// The random-QP comparison against the brute-force optimum is qp_agreement_test.cc (all
+// backends, 200 problems).
 
 // nlopt and ceres declare thread safety: concurrent solves give the serial answers bit for bit.
 // ipopt declares none, and serialises its calls, so concurrent calls are safe there too.

@@ -7,18 +7,6 @@
 namespace trajlab {
 namespace testing_util {
 
-QpProblem DenseQp(const Eigen::MatrixXd& P, const Eigen::VectorXd& q, const Eigen::MatrixXd& A,
-                  const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
-  QpProblem problem;
-  problem.P = UpperTriangle(P.sparseView());
-  problem.q = q;
-  problem.A = A.sparseView();
-  problem.A.makeCompressed();
-  problem.l = l;
-  problem.u = u;
-  return problem;
-}
-
 std::vector<BackendUnderTest> Backends() {
   return {
       {"ipopt", [] { return MakeIpoptSolver(); }, 1e-6},

@@ -10,13 +10,10 @@
 #include <Eigen/Core>
 
 #include "solvers/qp/qp_solver.h"
+#include "tests/qp/qp_test_support.h"
 
 namespace trajlab {
 namespace testing_util {
-
-// A QpProblem from dense P (full symmetric), q, A, l, u.
-QpProblem DenseQp(const Eigen::MatrixXd& P, const Eigen::VectorXd& q, const Eigen::MatrixXd& A,
-                  const Eigen::VectorXd& l, const Eigen::VectorXd& u);
 
 struct BackendUnderTest {
   std::string name;

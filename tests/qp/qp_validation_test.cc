@@ -9,15 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "solvers/qp/admm_solver.h"
+#include "tests/qp/qp_test_support.h"
 
 namespace trajlab {
 namespace {
 
-SparseMatrix Sparse(const Eigen::MatrixXd& dense) {
-  SparseMatrix s = dense.sparseView();
-  s.makeCompressed();
-  return s;
-}
+using testing_util::Sparse;
 
 // min ½(x1² + x2²) − x1 subject to 0 ≤ x1 + x2 ≤ 1, x2 = 0.25.
 QpProblem Good() {
