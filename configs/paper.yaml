@@ -50,12 +50,12 @@ formulation:
     max_tries: 6
 
 qp:
-  # §2.3 says only "the QP solver is used"; admm is trajlab's OSQP-style solver. The
-  # tolerances are tighter than admm's defaults (1e-6) because the verification demands
-  # continuity and boundary errors <= 1e-6 in real-time units: an equality row of order r is
-  # scaled by ~T^r (n-r)!/n!, so a 1e-6 residual on a jerk row of a 1.6 s segment is a 4e-6
-  # jerk jump (seen on turtlebot3_world); 1e-8 leaves a margin of ~100 for ~30 % more
-  # iterations.
+  # §2.3 says only "the QP solver is used"; admm is trajlab's OSQP-style solver, at its
+  # default tolerances. Continuity and boundary (eqs. 9-10) do not depend on them: the
+  # optimizer projects admm's x onto those equality rows after the solve
+  # (docs/bezier_corridor.md, project_equalities), so the jumps are ~1e-13 whatever eps is.
+  # Tighter eps (1e-8) made admm hit its iteration limit on the complex home's across-home
+  # query, which it solves at 1e-6.
   type: admm
-  eps_abs: 1.0e-8
-  eps_rel: 1.0e-8
+  eps_abs: 1.0e-6
+  eps_rel: 1.0e-6

@@ -240,6 +240,10 @@ FormulationStageConfig ReadFormulationSection(const ConfigValue* section, Config
                             "durations are multiplied by this on each retry");
     t.max_tries = retry.Integer("max_tries", t.max_tries, 0, 1000,
                                 "retries after an infeasible QP (0 = off)");
+    t.on_primal_failure =
+        retry.Bool("on_primal_failure", t.on_primal_failure,
+                   "also retry when the backend failed without an infeasibility certificate "
+                   "at a point violating the constraints (nlopt's SLSQP)");
     retry.Finish();
     Validate(r, config.bezier);
   }

@@ -32,6 +32,32 @@ bool CorridorTrajectoryOptimizerOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+
+// A backend failure (not a limit, not a certificate, not an unsupported problem) at an x that
+// violates the rows beyond the tolerance.
+bool IsPrimalFailure(const QpProblem& problem, const QpSolution& qp, const QpSettings& settings) {
+  switch (qp.status) {
+    case Status::kSuccess:
+    case Status::kApproximate:
+    case Status::kInfeasible:
+    case Status::kUnsupported:
+    case Status::kInvalidInput:
+    case Status::kIterationLimit:  // stopped by a limit: no evidence about feasibility
+    case Status::kTimeLimit:
+    case Status::kUnbounded:
+    case Status::kNotAvailable:
+      return false;
+    default:
+      break;
+  }
+  if (qp.x.size() != problem.num_variables() || !qp.x.allFinite()) return false;
+  const Eigen::VectorXd y = Eigen::VectorXd::Zero(problem.num_constraints());
+  return !ResidualsWithinTolerance(problem, qp.x, y, settings, /*check_dual=*/false);
+}
+
+}  // namespace
+
 CorridorTrajectoryOptimizer::CorridorTrajectoryOptimizer(
     const QpSolver& solver, const QpSettings& settings,
     const CorridorTrajectoryOptimizerOptions& options)
@@ -121,6 +147,16 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
     }
     result.solve_time_s += result.qp.solve_time_s;
     if (result.qp.status == Status::kInfeasible) {
+      result.infeasibility_suspected = false;
+    } else if (IsPrimalFailure(problem, result.qp, settings_) && retry.on_primal_failure &&
+               attempt < retry.max_tries) {
+      // No certificate, but the point found violates the rows: treat it like an infeasible
+      // solve for the retry, and say so.
+      if (attempt == 0) result.infeasibility = "suspected: " + result.qp.message;
+      result.infeasibility_suspected = true;
+      continue;
+    }
+    if (result.qp.status == Status::kInfeasible) {
       if (attempt == 0 || attempt == retry.max_tries) {
         result.infeasibility = result.qp.message;
         result.tightest =
@@ -164,6 +200,9 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
     std::ostringstream os;
     os << "feasible after " << result.tries << " time-scaling retries (durations × "
        << result.time_scale << ")";
+    if (result.infeasibility_suspected) {
+      os << "; the last retry followed a failure without certificate: " << result.infeasibility;
+    }
     message = os.str();
   }
   return finish(result.qp.status, message);

@@ -24,6 +24,10 @@ namespace trajlab {
 struct TimeScalingRetry {
   double factor = 1.5;  // > 1: every duration is multiplied by this on each retry
   int max_tries = 0;    // ≥ 0: retries after an infeasible QP; 0 = off
+  // Also retry when the backend stopped without a certificate at a point that violates the
+  // constraints beyond the tolerance (r_p too large): what a backend that cannot prove
+  // infeasibility (nlopt's SLSQP) returns on an infeasible QP.
+  bool on_primal_failure = true;
 
   bool IsValid(std::string* why) const;
 };
@@ -60,6 +64,8 @@ struct CorridorTrajectoryResult {
   // message and the constraints its evidence points at (BezierCorridorFormulation::
   // TightestConstraints); on a final infeasible status they describe the last solve.
   std::string infeasibility;
+  bool infeasibility_suspected = false;  // the last retry followed a primal failure, not a
+                                         // certificate (TimeScalingRetry::on_primal_failure)
   std::vector<TightConstraint> tightest;
   double build_time_s = 0.0;        // all builds
   double solve_time_s = 0.0;        // all solves

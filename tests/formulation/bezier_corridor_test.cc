@@ -37,6 +37,7 @@
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "solvers/qp/kkt_solver.h"
+#include "solvers/qp/nlopt_solver.h"
 #include "timealloc/time_allocator_registry.h"
 
 namespace trajlab {
@@ -533,6 +534,46 @@ TEST(CorridorTrajectoryOptimizer, ShortTimesAreInfeasibleAndTheRetryFixesThem) {
                                    VerificationTolerances{}, &why))
         << backend << ": " << why;
   }
+}
+
+// SLSQP cannot certify infeasibility: on the too-short L it stops at a point that violates
+// the rows. The retry treats that like an infeasible solve (on_primal_failure), and without
+// it the failure is final.
+TEST(CorridorTrajectoryOptimizer, RetryAlsoFollowsAPrimalFailureWithoutCertificate) {
+  const BezierCorridorInput input = LShape(2.0, 2.0);
+  const std::unique_ptr<QpSolver> nlopt = MakeNloptSolver();
+  CorridorTrajectoryOptimizerOptions options;
+  options.time_scaling_retry.factor = 1.5;
+  options.time_scaling_retry.max_tries = 8;
+  options.time_scaling_retry.on_primal_failure = false;
+  const CorridorTrajectoryResult stuck =
+      CorridorTrajectoryOptimizer(*nlopt, QpSettings{}, options).Optimize(input);
+  ASSERT_NE(stuck.status, Status::kSuccess) << stuck.message;
+  ASSERT_NE(stuck.status, Status::kInfeasible) << "nlopt now certifies infeasibility; this "
+                                                  "test needs another uncertified backend";
+  EXPECT_EQ(stuck.tries, 0);
+  // The point it stopped at really violates the rows (independent check on the QP).
+  QpProblem problem;
+  std::string message;
+  BezierCorridorInput first = input;
+  first.options = options.formulation;
+  ASSERT_EQ(BezierCorridorFormulation().Build(first, &problem, &message), Status::kSuccess);
+  EXPECT_FALSE(ResidualsWithinTolerance(problem, stuck.qp.x,
+                                        Eigen::VectorXd::Zero(problem.num_constraints()),
+                                        QpSettings{}, false));
+
+  options.time_scaling_retry.on_primal_failure = true;
+  const CorridorTrajectoryResult fixed =
+      CorridorTrajectoryOptimizer(*nlopt, QpSettings{}, options).Optimize(input);
+  ASSERT_EQ(fixed.status, Status::kSuccess) << fixed.message;
+  EXPECT_GT(fixed.tries, 0);
+  EXPECT_NE(fixed.message.find("without certificate"), std::string::npos) << fixed.message;
+  EXPECT_GT(fixed.durations[0] + fixed.durations[1], (3.0 + 3.6) / 0.5);
+  TrajectoryVerifier verifier;
+  std::string why;
+  EXPECT_TRUE(PassesVerification(verifier.Verify(fixed.trajectory, VerificationFor(input)),
+                                 VerificationTolerances{}, &why))
+      << why;
 }
 
 TEST(BezierCorridorFormulation, GeometricImpossibilitiesAreReportedBeforeSolving) {
