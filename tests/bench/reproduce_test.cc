@@ -307,15 +307,11 @@ void TrajectoryRespectsTheLimits(const std::string& param) {
   }
 }
 
-// Claim (4): the derivatives 0..3 of consecutive segments agree at every joint. Asserted for
-// the simple environment; on the complex one admm stops at its iteration limit and the jumps
-// reach a few 1e-6 (docs/reproduction.md), so only a looser bound is checked there.
+// Claim (4): the derivatives 0..3 of consecutive segments agree at every joint (1e-6, real
+// time), on both environments.
 void TrajectoryIsContinuousToJerk(const std::string& param) {
-  const bool confirmed = param == "simple";
-  if (confirmed) {
-    EXPECT_TRUE(Claim("4", param).pass) << Claim("4", param).measured;
-  }
-  const double tolerance = confirmed ? 1e-6 : 1e-4;
+  EXPECT_TRUE(Claim("4", param).pass) << Claim("4", param).measured;
+  const double tolerance = 1e-6;
   const PolynomialTrajectory& t = RunOf(param).planner.trajectory;
   for (int s = 0; s + 1 < t.num_segments(); ++s) {
     for (int r = 0; r <= 3; ++r) {
@@ -327,11 +323,11 @@ void TrajectoryIsContinuousToJerk(const std::string& param) {
   }
 }
 
-// Claim (6a), simple environment: the trapezoidal allocation's trajectory has the lower snap
-// energy, recomputed here by Gauss-Legendre quadrature (5 points per segment are exact for the
-// squared snap of degree-7 segments). 6b (duration) is not confirmed: not asserted.
-void TrapezoidalHasLowerSnapEnergyOnTheSimpleHome() {
-  EXPECT_TRUE(Claim("6a", "simple").pass) << Claim("6a", "simple").measured;
+// Claim (6a): the trapezoidal allocation's trajectory has the lower snap energy, recomputed
+// here by Gauss-Legendre quadrature (5 points per segment are exact for the squared snap of
+// degree-7 segments). 6b (duration) is not confirmed: not asserted.
+void TrapezoidalHasLowerSnapEnergy(const std::string& param) {
+  EXPECT_TRUE(Claim("6a", param).pass) << Claim("6a", param).measured;
   auto energy = [](const PolynomialTrajectory& t) {
     std::vector<double> x, w;
     GaussLegendreUnit(5, &x, &w);
@@ -344,10 +340,10 @@ void TrapezoidalHasLowerSnapEnergyOnTheSimpleHome() {
     }
     return total;
   };
-  const EnvironmentRun& run = RunOf("simple");
+  const EnvironmentRun& run = RunOf(param);
   const double trapezoidal = energy(run.planner.trajectory);
   const double uniform = energy(run.uniform.trajectory);
-  EXPECT_NEAR(trapezoidal, Claim("6a", "simple").values["trapezoidal_snap_energy"].get<double>(),
+  EXPECT_NEAR(trapezoidal, Claim("6a", param).values["trapezoidal_snap_energy"].get<double>(),
               1e-9 * trapezoidal);
   EXPECT_LT(trapezoidal, uniform);
 }
@@ -406,7 +402,10 @@ TEST_P(ReproduceTest, ConfirmedClaimsAndDataFiles) {
     SCOPED_TRACE("MinSnapCollisionsAreReal");
     MinSnapCollisionsAreReal(GetParam());
   }
-  if (GetParam() == "simple") TrapezoidalHasLowerSnapEnergyOnTheSimpleHome();
+  {
+    SCOPED_TRACE("TrapezoidalHasLowerSnapEnergy");
+    TrapezoidalHasLowerSnapEnergy(GetParam());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, ReproduceTest, ::testing::Values("simple", "complex"),
