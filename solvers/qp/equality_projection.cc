@@ -2,7 +2,9 @@
 
 #include <vector>
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "solvers/qp/quasidefinite_ldl.h"
 
 namespace trajlab {
 
@@ -32,19 +34,32 @@ EqualityProjection ProjectOntoEqualityRows(const QpProblem& problem, Eigen::Vect
     }
     a_e.setFromTriplets(entries.begin(), entries.end());
   }
-  const Eigen::SparseMatrix<double> gram = a_e * a_e.transpose();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(gram);
+  // The Gram matrix A_E A_Eᵀ is positive definite exactly when the rows are independent: its
+  // LDLᵀ (SuiteSparse, AMD ordering; upper triangle) then has only positive pivots.
+  Eigen::SparseMatrix<double> gram = a_e * a_e.transpose();
+  gram = gram.triangularView<Eigen::Upper>();
+  gram.makeCompressed();
   Eigen::VectorXd residual = a_e * (*x) - b;
   out.residual_before = out.residual_after = residual.cwiseAbs().maxCoeff();
-  // A pivot that is zero up to rounding (relative to the largest) means dependent rows.
-  const double pivot_floor = 1e-12 * gram.diagonal().cwiseAbs().maxCoeff();
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > pivot_floor).all()) {
+  QuasiDefiniteLdl ldl;
+  std::string error;
+  const int m = static_cast<int>(rows.size());
+  const bool factored =
+      ldl.Analyze(m, gram.outerIndexPtr(), gram.innerIndexPtr(), &error) &&
+      ldl.Factorize(gram.valuePtr(), &error) && ldl.PositivePivots() == m &&
+      ldl.MinPivotRatio() > 1e-12;  // a pivot zero up to rounding: dependent rows
+  if (!factored) {
     out.message = "the equality rows are linearly dependent (A_E A_Eᵀ is singular)";
     return out;
   }
+  auto solve = [&ldl](const Eigen::VectorXd& rhs) {
+    Eigen::VectorXd z = rhs;
+    ldl.Solve(z.data());
+    return z;
+  };
   Eigen::VectorXd projected = *x;
   for (int pass = 0; pass < 2; ++pass) {  // the second pass removes the first one's rounding
-    projected -= a_e.transpose() * ldlt.solve(residual);
+    projected -= a_e.transpose() * solve(residual);
     residual = a_e * projected - b;
   }
   const double after = residual.cwiseAbs().maxCoeff();

@@ -1,6 +1,7 @@
 #include "solvers/qp/quasidefinite_ldl.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <amd.h>
@@ -168,6 +169,16 @@ int QuasiDefiniteLdl::PositivePivots() const {
   int count = 0;
   for (int k = 0; k < n_; ++k) count += d_[k] > 0.0 ? 1 : 0;
   return count;
+}
+
+double QuasiDefiniteLdl::MinPivotRatio() const {
+  if (n_ == 0) return 0.0;
+  double smallest = INFINITY, largest = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    smallest = std::min(smallest, std::abs(d_[k]));
+    largest = std::max(largest, std::abs(d_[k]));
+  }
+  return largest > 0.0 ? smallest / largest : 0.0;
 }
 
 }  // namespace trajlab

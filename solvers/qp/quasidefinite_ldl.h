@@ -32,6 +32,9 @@ class QuasiDefiniteLdl {
   int size() const { return n_; }
   // Number of positive pivots of D: for K = [H, Bᵀ; B, −G] it equals dim(H).
   int PositivePivots() const;
+  // min |D_kk| / max |D_kk| (0 for an empty matrix): near 0, the matrix is singular to
+  // working precision.
+  double MinPivotRatio() const;
   // Nonzeros of the factor L (strictly lower part), a measure of the solve cost.
   int FactorNonzeros() const { return n_ > 0 ? lp_[n_] : 0; }
 
