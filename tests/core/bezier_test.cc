@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -193,7 +194,11 @@ TEST(Bezier, TrajectoryRoundTripsThroughThePolynomialForm) {
     }
     std::sort(errors.begin(), errors.end());
     EXPECT_LE(errors[errors.size() / 2], 1e-12) << "median, degree " << n;
-    if (n == 10) RecordProperty("worst_round_trip_error_degree_10", std::to_string(errors.back()));
+    if (n == 10) {
+      std::ostringstream worst;
+      worst << std::scientific << errors.back();
+      RecordProperty("worst_round_trip_error_degree_10", worst.str());
+    }
   }
 }
 
