@@ -85,6 +85,20 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT TRAJLAB_GIT_HASH)
   set(TRAJLAB_GIT_HASH "unknown")
 endif()
+# Re-configure when HEAD moves (a commit or checkout rewrites .git/HEAD or the branch's ref
+# file), so that an incremental build never reports an old hash in its rows.
+execute_process(COMMAND git rev-parse --absolute-git-dir
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE TRAJLAB_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git symbolic-ref -q HEAD
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE TRAJLAB_GIT_REF OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+foreach(git_file "HEAD" "${TRAJLAB_GIT_REF}" "packed-refs")
+  if(TRAJLAB_GIT_DIR AND git_file AND EXISTS "${TRAJLAB_GIT_DIR}/${git_file}")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                 "${TRAJLAB_GIT_DIR}/${git_file}")
+  endif()
+endforeach()
 
 # ---------------------------------------------------------------- the project
 # Every target includes from the repository root: #include "core/grid_map.h".
