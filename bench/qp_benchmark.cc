@@ -84,13 +84,8 @@ bool BezierCorridorQp(int segments, QpProblem* problem, std::string* error) {
   return formulation.Build(input, problem, error) == Status::kSuccess;
 }
 
-void BM_AdmmBezierCorridor(benchmark::State& state) {
-  QpProblem problem;
-  std::string error;
-  if (!BezierCorridorQp(static_cast<int>(state.range(0)), &problem, &error)) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
+// admm at eps 1e-4 (the target tolerance); state.range(1) != 0 turns polishing on.
+void SolveWithAdmm(benchmark::State& state, const QpProblem& problem) {
   QpSettings settings;
   settings.eps_abs = settings.eps_rel = 1e-4;
   settings.max_iter = 100000;
@@ -107,22 +102,19 @@ void BM_AdmmBezierCorridor(benchmark::State& state) {
   ReportSolution(state, solution);
 }
 
+void BM_AdmmBezierCorridor(benchmark::State& state) {
+  QpProblem problem;
+  std::string error;
+  if (!BezierCorridorQp(static_cast<int>(state.range(0)), &problem, &error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  SolveWithAdmm(state, problem);
+}
+
 void BM_AdmmMinSnapCorridor(benchmark::State& state) {
   const QpProblem problem = MinSnapWithInequalitiesQp(static_cast<int>(state.range(0)));
-  QpSettings settings;
-  settings.eps_abs = settings.eps_rel = 1e-4;
-  settings.max_iter = 100000;
-  AdmmOptions options;
-  options.polish = state.range(1) != 0;
-  const AdmmSolver solver(options);
-  QpSolution solution;
-  for (auto _ : state) {
-    solution = solver.Solve(problem, settings);
-    benchmark::DoNotOptimize(solution.x.data());
-  }
-  state.counters["n"] = problem.num_variables();
-  state.counters["m"] = problem.num_constraints();
-  ReportSolution(state, solution);
+  SolveWithAdmm(state, problem);
 }
 
 // ipopt on the same two 100-segment QPs at the same tolerance: the "≥ 10× faster".
