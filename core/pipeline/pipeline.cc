@@ -351,6 +351,7 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
     r.qp.constraints = result.num_constraints;
     r.qp.tries = result.tries;
     r.qp.time_scale = result.time_scale;
+    r.qp.lengthened_segments = result.lengthened_segments;
     r.qp.infeasibility = result.infeasibility;
     r.qp.tightest = result.tightest;
     r.durations = result.durations;

@@ -134,7 +134,8 @@ struct PlanQpRecord {
   int variables = 0;
   int constraints = 0;
   int tries = 0;            // bezier_corridor: time-scaling retries made
-  double time_scale = 1.0;  // bezier_corridor: durations used / durations allocated
+  double time_scale = 1.0;  // bezier_corridor: Σ durations used / Σ durations allocated
+  int lengthened_segments = 0;  // bezier_corridor: segments the retries lengthened
   std::string infeasibility;             // bezier_corridor: first infeasible solve's message
   std::vector<TightConstraint> tightest;  // and the constraints it points at
 };

@@ -124,6 +124,7 @@ nlohmann::json PlanResultToJson(const PlanResult& r) {
              {"solve_time_s", qp.solve_time_s},
              {"tries", r.qp.tries},
              {"time_scale", r.qp.time_scale},
+             {"lengthened_segments", r.qp.lengthened_segments},
              {"infeasibility", r.qp.infeasibility},
              {"tightest", tightest}};
 

@@ -23,7 +23,7 @@ namespace trajlab {
 //             time_scale, cost_evaluations},
 //   qp        {backend, status, message, iterations, variables, constraints, objective,
 //             primal_residual, dual_residual, duality_gap, solve_time_s, tries, time_scale,
-//             infeasibility, tightest[]},
+//             lengthened_segments, infeasibility, tightest[]},
 //   verification {ran, status, message, passed, failure, exact_*, sampled_*, continuity_*,
 //             start_error[], end_error[]},
 //   metrics   {every PlanMetrics field by its name}.

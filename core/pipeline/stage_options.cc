@@ -233,13 +233,23 @@ FormulationStageConfig ReadFormulationSection(const ConfigValue* section, Config
                   "how many tight constraints an infeasible result names");
     ConfigReader retry = r.Section(
         "time_scaling_retry",
-        "after an infeasible QP, lengthen every duration by `factor` and solve again");
+        "after an infeasible QP, lengthen the durations (all, or the implicated segments') by `factor` and solve again");
     retry.SetSchemaSection("formulation[bezier_corridor].time_scaling_retry");
     TimeScalingRetry& t = config.bezier.time_scaling_retry;
     t.factor = retry.Number("factor", t.factor, {1.0, INFINITY, true, true}, "",
-                            "durations are multiplied by this on each retry");
+                            "the durations in scope are multiplied by this on each retry");
     t.max_tries = retry.Integer("max_tries", t.max_tries, 0, 1000,
                                 "retries after an infeasible QP (0 = off)");
+    const std::string scope =
+        retry.Choice("scope", t.scope == TimeScalingRetry::Scope::kAll ? "all" : "implicated",
+                     {"all", "implicated"},
+                     "which durations a retry lengthens: every one, or only those of the "
+                     "segments the infeasibility evidence points at");
+    t.scope = scope == "all" ? TimeScalingRetry::Scope::kAll : TimeScalingRetry::Scope::kImplicated;
+    t.implicated_threshold =
+        retry.Number("implicated_threshold", t.implicated_threshold, {0.0, 1.0, true, false}, "",
+                     "scope implicated: a segment is lengthened when its rows carry at least "
+                     "this fraction of the largest evidence (certificate multiplier, else violation)");
     t.on_primal_failure =
         retry.Bool("on_primal_failure", t.on_primal_failure,
                    "also retry when the backend failed without an infeasibility certificate "

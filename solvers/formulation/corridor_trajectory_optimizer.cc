@@ -1,5 +1,6 @@
 #include "solvers/formulation/corridor_trajectory_optimizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -15,6 +16,9 @@ bool TimeScalingRetry::IsValid(std::string* why) const {
   };
   if (!std::isfinite(factor) || !(factor > 1.0)) return fail("time_scaling_retry.factor must be > 1");
   if (max_tries < 0) return fail("time_scaling_retry.max_tries must be >= 0 (0 = off)");
+  if (!(implicated_threshold > 0.0 && implicated_threshold <= 1.0)) {
+    return fail("time_scaling_retry.implicated_threshold must lie in (0, 1]");
+  }
   return true;
 }
 
@@ -54,6 +58,35 @@ bool IsPrimalFailure(const QpProblem& problem, const QpSolution& qp, const QpSet
   if (qp.x.size() != problem.num_variables() || !qp.x.allFinite()) return false;
   const Eigen::VectorXd y = Eigen::VectorXd::Zero(problem.num_constraints());
   return !ResidualsWithinTolerance(problem, qp.x, y, settings, /*check_dual=*/false);
+}
+
+// Segments whose inequality rows carry at least `threshold` of the infeasibility evidence:
+// the certificate's |y| relative to its largest entry, or, without duals, the violation at x
+// relative to the largest one. Empty when there is no evidence.
+std::vector<bool> ImplicatedSegments(const std::vector<RowLabel>& labels, int segments,
+                                     const QpProblem& problem, const QpSolution& qp,
+                                     double threshold) {
+  const int m = problem.num_constraints();
+  Eigen::VectorXd evidence = Eigen::VectorXd::Zero(m);
+  if (qp.y.size() == m && qp.y.allFinite()) {
+    evidence = qp.y.cwiseAbs();
+  } else if (qp.x.size() == problem.num_variables() && qp.x.allFinite()) {
+    const Eigen::VectorXd ax = problem.A * qp.x;
+    evidence = (ax - problem.u).cwiseMax(problem.l - ax).cwiseMax(0.0);
+  }
+  double largest = 0.0;
+  for (int i = 0; i < m && i < static_cast<int>(labels.size()); ++i) {
+    if (!labels[i].is_equality()) largest = std::max(largest, evidence[i]);
+  }
+  std::vector<bool> implicated;
+  if (!(largest > 0.0)) return implicated;
+  implicated.assign(static_cast<std::size_t>(segments), false);
+  for (int i = 0; i < m && i < static_cast<int>(labels.size()); ++i) {
+    const RowLabel& label = labels[i];
+    if (label.is_equality() || label.segment < 0 || label.segment >= segments) continue;
+    if (evidence[i] >= threshold * largest) implicated[static_cast<std::size_t>(label.segment)] = true;
+  }
+  return implicated;
 }
 
 }  // namespace
@@ -109,10 +142,26 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
   const TimeScalingRetry& retry = options_.time_scaling_retry;
   BezierCorridorFormulation formulation;
   QpProblem problem;
+  const double given_total = given.durations.sum();
+  std::vector<bool> lengthened(static_cast<std::size_t>(input.durations.size()), false);
   for (int attempt = 0;; ++attempt) {
     result.tries = attempt;
-    result.time_scale = std::pow(retry.factor, attempt);
-    if (attempt > 0) input.durations *= retry.factor;
+    if (attempt > 0) {
+      std::vector<bool> scope;
+      if (retry.scope == TimeScalingRetry::Scope::kImplicated) {
+        scope = ImplicatedSegments(formulation.row_labels(), input.num_segments(), problem,
+                                   result.qp, retry.implicated_threshold);
+      }
+      for (Eigen::Index j = 0; j < input.durations.size(); ++j) {
+        if (scope.empty() || scope[static_cast<std::size_t>(j)]) {
+          input.durations[j] *= retry.factor;
+          lengthened[static_cast<std::size_t>(j)] = true;
+        }
+      }
+    }
+    result.time_scale = given_total > 0.0 ? input.durations.sum() / given_total : 1.0;
+    result.lengthened_segments =
+        static_cast<int>(std::count(lengthened.begin(), lengthened.end(), true));
     result.durations.assign(input.durations.data(),
                             input.durations.data() + input.durations.size());
 

@@ -22,8 +22,19 @@
 namespace trajlab {
 
 struct TimeScalingRetry {
-  double factor = 1.5;  // > 1: every duration is multiplied by this on each retry
+  // Which durations a retry lengthens.
+  enum class Scope {
+    kAll,         // every segment (the whole trajectory is slowed down uniformly)
+    kImplicated,  // only the segments whose rows carry the infeasibility evidence (see below);
+                  // every segment when there is no evidence to go by
+  };
+  double factor = 1.5;  // > 1: the durations in scope are multiplied by this on each retry
   int max_tries = 0;    // ≥ 0: retries after an infeasible QP; 0 = off
+  Scope scope = Scope::kAll;
+  // kImplicated: segment j is in scope when the largest weight of its inequality rows
+  // (|y_i| / max |y| of the certificate, or the violation relative to the largest one when the
+  // backend returns no duals) is at least this, in (0, 1].
+  double implicated_threshold = 0.1;
   // Also retry when the backend stopped without a certificate at a point that violates the
   // constraints beyond the tolerance (r_p too large): what a backend that cannot prove
   // infeasibility (nlopt's SLSQP) returns on an infeasible QP.
@@ -58,7 +69,9 @@ struct CorridorTrajectoryResult {
   int num_constraints = 0;
   int tries = 0;                    // retries with lengthened durations that were made
                                     // (0: the first solve gave the final answer)
-  double time_scale = 1.0;          // factor^tries: durations used / durations given
+  double time_scale = 1.0;          // Σ durations used / Σ durations given (factor^tries
+                                    // with scope kAll)
+  int lengthened_segments = 0;      // segments lengthened at least once by the retries
   std::vector<double> durations;    // s, the durations of the last QP
   // Of the FIRST infeasible solve (the one a retry reacts to), when there was one: its
   // message and the constraints its evidence points at (BezierCorridorFormulation::

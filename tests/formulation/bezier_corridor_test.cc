@@ -536,6 +536,52 @@ TEST(CorridorTrajectoryOptimizer, ShortTimesAreInfeasibleAndTheRetryFixesThem) {
   }
 }
 
+// Scope `implicated`: only the segments whose rows carry the certificate are lengthened. A
+// straight run of three boxes where only the last segment is too short (1.8 m in 1 s at
+// v_max = 0.5 m/s): the first keeps its 20 s, and the trajectory ends up shorter than with
+// every duration scaled.
+TEST(CorridorTrajectoryOptimizer, ImplicatedScopeLengthensOnlyTheSegmentsTheEvidenceNames) {
+  BezierCorridorInput input;
+  input.boxes = {Box(0.0, 0.0, 2.2, 0.4), Box(1.8, 0.0, 4.2, 0.4), Box(3.8, 0.0, 6.0, 0.4)};
+  input.durations = Eigen::Vector3d(20.0, 10.0, 1.0);
+  input.start = Eigen::Vector2d(0.2, 0.2);
+  input.goal = Eigen::Vector2d(5.8, 0.2);
+  input.limits = Limits(0.5, 0.5);
+  for (const char* backend : {"admm", "ipopt"}) {
+    std::unique_ptr<QpSolver> solver =
+        std::string(backend) == "admm" ? std::unique_ptr<QpSolver>(new AdmmSolver())
+                                       : MakeIpoptSolver();
+    CorridorTrajectoryOptimizerOptions options;
+    options.time_scaling_retry.factor = 1.5;
+    options.time_scaling_retry.max_tries = 10;
+    const CorridorTrajectoryResult all =
+        CorridorTrajectoryOptimizer(*solver, QpSettings{}, options).Optimize(input);
+    ASSERT_EQ(all.status, Status::kSuccess) << backend << ": " << all.message;
+    ASSERT_GT(all.tries, 0) << backend;
+    EXPECT_EQ(all.lengthened_segments, 3) << backend;
+
+    options.time_scaling_retry.scope = TimeScalingRetry::Scope::kImplicated;
+    const CorridorTrajectoryResult implicated =
+        CorridorTrajectoryOptimizer(*solver, QpSettings{}, options).Optimize(input);
+    ASSERT_EQ(implicated.status, Status::kSuccess) << backend << ": " << implicated.message;
+    ASSERT_GT(implicated.tries, 0) << backend;
+    ASSERT_EQ(implicated.durations.size(), 3u);
+    EXPECT_EQ(implicated.durations[0], 20.0) << backend;  // never named by the evidence
+    EXPECT_LT(implicated.lengthened_segments, 3) << backend;
+    // The last segment had to grow to at least its straight-run time at v_max.
+    EXPECT_GE(implicated.durations[2], (5.8 - 4.2) / 0.5) << backend;
+    const double total = implicated.durations[0] + implicated.durations[1] +
+                         implicated.durations[2];
+    EXPECT_LT(total, all.durations[0] + all.durations[1] + all.durations[2]) << backend;
+    EXPECT_NEAR(implicated.time_scale, total / 31.0, 1e-12) << backend;
+    TrajectoryVerifier verifier;
+    std::string why;
+    EXPECT_TRUE(PassesVerification(verifier.Verify(implicated.trajectory, VerificationFor(input)),
+                                   VerificationTolerances{}, &why))
+        << backend << ": " << why;
+  }
+}
+
 // SLSQP cannot certify infeasibility: on the too-short L it stops at a point that violates
 // the rows. The retry treats that like an infeasible solve (on_primal_failure), and without
 // it the failure is final.

@@ -118,7 +118,7 @@ TEST(PipelineConfig, UnknownKeyNamesFileLineAndAllowedKeys) {
   EXPECT_EQ(ErrorOfEdited("  type: bezier_corridor\n",
                           "  type: bezier_corridor\n  time_scaling_retry: {factor: 2, tries: 3}\n"),
             "cfg.yaml:16:42: unknown key 'tries' in formulation.time_scaling_retry; allowed: "
-            "factor, max_tries, on_primal_failure");
+            "factor, implicated_threshold, max_tries, on_primal_failure, scope");
 }
 
 TEST(PipelineConfig, WrongTypeAndOutOfRangeSayWhatIsAllowed) {
