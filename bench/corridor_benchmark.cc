@@ -1,6 +1,7 @@
 // Corridor generation and the bezier_corridor QP (build + solve) on a 200×200 home map
 // (0.05 m cells, core/home_generator.h) with the paper's limits v_max = a_max = 0.25 (issue 5).
-// Targets: corridor < 0.2 ms; QP with admm < 2 ms median for ~20 segments.
+// Targets: corridor < 0.2 ms; QP with admm < 2 ms median for ~20 segments (ipm, trajlab's
+// interior point, is timed on the same QPs for comparison).
 //
 // Argument: the home's obstacle count (seed 1): 24 gives a 7-box corridor, 49 a 20-box one
 // (the issue's "~20 segments"). The durations are the trapezoidal allocation on the junction
@@ -20,6 +21,7 @@
 #include "solvers/formulation/bezier_corridor.h"
 #include "solvers/formulation/corridor_trajectory_optimizer.h"
 #include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "timealloc/time_allocator_registry.h"
 
@@ -127,7 +129,10 @@ void BM_BezierQpIpopt(benchmark::State& state) {
   static const std::unique_ptr<QpSolver> ipopt = MakeIpoptSolver();
   RunQp(state, *ipopt);
 }
+// trajlab's interior point (solvers/qp/ipm_solver.h) on the same QPs.
+void BM_BezierQpIpm(benchmark::State& state) { RunQp(state, IpmSolver()); }
 BENCHMARK(BM_BezierQpAdmm)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BezierQpIpm)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BezierQpAdmmPolish)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BezierQpIpopt)->Arg(24)->Arg(49)->Unit(benchmark::kMillisecond);
 

@@ -9,6 +9,7 @@
 //                         1..10 random reachable queries ≥ 3 m apart (bench/runner/
 //                         query_sampler.h). Counters: each stage's mean time (ms), status
 //                         (1 = success), segments, QP iterations.
+//   BM_PlanIpm/<query>    the same with qp.type = ipm (configs/ablations/qp_ipm.yaml).
 //   BM_Sweep/jobs:N       RunSweep of 200 runs (the paper config, 100 random queries on each
 //                         of two complex homes), rows written to a temporary folder.
 //                         Counter runs_per_s; real time.
@@ -77,14 +78,14 @@ void BM_Prepare(benchmark::State& state) {
 }
 BENCHMARK(BM_Prepare)->Unit(benchmark::kMillisecond);
 
-void BM_Plan(benchmark::State& state) {
+void PlanWith(benchmark::State& state, const Pipeline& pipeline) {
   const Scene& s = TheScene();
   const SuiteQuery& q = s.queries.at(static_cast<std::size_t>(state.range(0)));
   PlanWorkspace workspace;
   std::map<std::string, double> stage_time;
   PlanResult last;
   for (auto _ : state) {
-    last = s.pipeline.Plan(s.prepared, q.start, q.goal, &workspace);
+    last = pipeline.Plan(s.prepared, q.start, q.goal, &workspace);
     for (const StageRecord& r : last.stages) stage_time[r.stage] += r.time_s;
     benchmark::DoNotOptimize(last.metrics.cost);
   }
@@ -98,7 +99,15 @@ void BM_Plan(benchmark::State& state) {
   state.SetLabel(q.kind + (last.status == Status::kSuccess ? "" : " " + last.failed_stage + ": " +
                                                                      ToString(last.status)));
 }
+void BM_Plan(benchmark::State& state) { PlanWith(state, TheScene().pipeline); }
+// The same with the `ipm` backend (configs/ablations/qp_ipm.yaml; the map preparation does
+// not depend on the QP backend, so the scene's prepared map serves both).
+void BM_PlanIpm(benchmark::State& state) {
+  static const Pipeline ipm = Pipeline::FromFile(kSourceDir + "/configs/ablations/qp_ipm.yaml");
+  PlanWith(state, ipm);
+}
 BENCHMARK(BM_Plan)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanIpm)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
 
 void BM_Sweep(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));

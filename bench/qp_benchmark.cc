@@ -18,6 +18,7 @@
 #include "bench/commands/qp_bench_command.h"
 #include "solvers/formulation/bezier_corridor.h"
 #include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "solvers/qp/qps_reader.h"
 
@@ -117,8 +118,9 @@ void BM_AdmmMinSnapCorridor(benchmark::State& state) {
   SolveWithAdmm(state, problem);
 }
 
-// ipopt on the same two 100-segment QPs at the same tolerance: the "≥ 10× faster".
-void BM_IpoptOnTrajectoryQp(benchmark::State& state) {
+// Another backend on the same two 100-segment QPs at the same tolerance: ipopt (the issue's
+// "≥ 10× faster") and ipm, trajlab's interior point.
+void SolveTrajectoryQpWith(benchmark::State& state, const QpSolver& solver) {
   QpProblem problem;
   std::string error;
   if (state.range(0) == 0) {
@@ -131,14 +133,18 @@ void BM_IpoptOnTrajectoryQp(benchmark::State& state) {
   }
   QpSettings settings;
   settings.eps_abs = settings.eps_rel = 1e-4;
-  const std::unique_ptr<QpSolver> solver = MakeIpoptSolver();
   QpSolution solution;
   for (auto _ : state) {
-    solution = solver->Solve(problem, settings);
+    solution = solver.Solve(problem, settings);
     benchmark::DoNotOptimize(solution.x.data());
   }
   ReportSolution(state, solution);
 }
+
+void BM_IpoptOnTrajectoryQp(benchmark::State& state) {
+  SolveTrajectoryQpWith(state, *MakeIpoptSolver());
+}
+void BM_IpmOnTrajectoryQp(benchmark::State& state) { SolveTrajectoryQpWith(state, IpmSolver()); }
 
 BENCHMARK_CAPTURE(BM_AdmmMarosMeszaros, GENHS28, std::string("GENHS28"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_AdmmMarosMeszaros, HS21, std::string("HS21"))->Unit(benchmark::kMicrosecond);
@@ -156,6 +162,7 @@ BENCHMARK(BM_AdmmMinSnapCorridor)
     ->Unit(benchmark::kMicrosecond);
 // Arg: 0 = the bezier_corridor QP, 1 = the min-snap stand-in.
 BENCHMARK(BM_IpoptOnTrajectoryQp)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IpmOnTrajectoryQp)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace trajlab

@@ -4,6 +4,8 @@ add_library(trajlab_qp STATIC
   qp/qp_solver.cc
   qp/quasidefinite_ldl.cc
   qp/admm_solver.cc
+  qp/ipm_solver.cc
+  qp/row_folding.cc
   qp/equality_projection.cc
   qp/qp_json.cc
   qp/qps_reader.cc

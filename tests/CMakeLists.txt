@@ -24,7 +24,7 @@ target_link_libraries(map_io_test PRIVATE trajlab_core)
 trajlab_add_test(field_test core/distance_field_test.cc core/home_generator_test.cc)
 target_link_libraries(field_test PRIVATE trajlab_core)
 
-trajlab_add_test(qp_test qp/maros_meszaros_test.cc qp/admm_test.cc qp/qp_validation_test.cc
+trajlab_add_test(qp_test qp/maros_meszaros_test.cc qp/admm_test.cc qp/ipm_test.cc qp/qp_validation_test.cc
                  qp/qps_reader_test.cc qp/qp_json_test.cc qp/quasidefinite_ldl_test.cc
                  qp/qp_command_test.cc qp/qp_test_support.cc qp/equality_projection_test.cc)
 target_link_libraries(qp_test PRIVATE trajlab_commands trajlab_qp_registry trajlab_qp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -279,6 +280,12 @@ int RunQpBenchCommand(const QpBenchArgs& args, std::ostream& out, std::ostream& 
     return 1;
   }
   if (!args.export_dir.empty()) {
+    std::error_code made;
+    std::filesystem::create_directories(args.export_dir, made);
+    if (made) {
+      err << "qp-bench: cannot create " << args.export_dir << ": " << made.message() << "\n";
+      return 2;
+    }
     for (const QpBenchProblem& p : problems) {
       std::string file = p.name;
       for (char& c : file) c = (c == ' ' || c == '=') ? '_' : c;

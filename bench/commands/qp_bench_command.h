@@ -23,6 +23,7 @@ struct QpBenchArgs {
   int repeats = 1;                        // --repeats: the fastest of this many solves counts
   std::string maros_dir;                  // --maros DIR; empty = the bundled tests/data copy
   std::string export_dir;                 // --export DIR: also write every problem as JSON
+                                          // (DIR is created when missing)
 };
 
 // One problem of the benchmark set.

@@ -261,6 +261,18 @@ FormulationStageConfig ReadFormulationSection(const ConfigValue* section, Config
   return config;
 }
 
+// The keys admm and ipm share: the tolerances of their infeasibility certificates and the
+// magnitude from which a bound counts as infinite.
+template <typename Options>
+void ReadCertificateKeys(ConfigReader* r, Options* o) {
+  o->eps_prim_inf = r->Number("eps_prim_inf", o->eps_prim_inf, NumberRange::Positive(), "",
+                              "tolerance of the primal infeasibility certificate");
+  o->eps_dual_inf = r->Number("eps_dual_inf", o->eps_dual_inf, NumberRange::Positive(), "",
+                              "tolerance of the dual infeasibility certificate");
+  o->infinity = r->Number("infinity", o->infinity, NumberRange::Positive(), "",
+                          "a bound of at least this magnitude counts as ±∞");
+}
+
 QpStageConfig ReadQpSection(const ConfigValue* section, ConfigSchema* schema) {
   ConfigReader r(section, "qp", schema);
   QpStageConfig config;
@@ -310,12 +322,7 @@ QpStageConfig ReadQpSection(const ConfigValue* section, ConfigSchema* schema) {
                               "δ: regularisation of the polishing system");
     o.polish_refine_iter = r.Integer("polish_refine_iter", o.polish_refine_iter, 0, 1000,
                                      "iterative-refinement steps of polishing");
-    o.eps_prim_inf = r.Number("eps_prim_inf", o.eps_prim_inf, NumberRange::Positive(), "",
-                              "tolerance of the primal infeasibility certificate");
-    o.eps_dual_inf = r.Number("eps_dual_inf", o.eps_dual_inf, NumberRange::Positive(), "",
-                              "tolerance of the dual infeasibility certificate");
-    o.infinity = r.Number("infinity", o.infinity, NumberRange::Positive(), "",
-                          "a bound of at least this magnitude counts as ±∞");
+    ReadCertificateKeys(&r, &o);
     Validate(r, o);
   } else if (config.type == "kkt") {
     r.SetSchemaSection("qp[kkt]");
@@ -333,6 +340,28 @@ QpStageConfig ReadQpSection(const ConfigValue* section, ConfigSchema* schema) {
     o.stagnation_tolerance = r.Number("stagnation_tolerance", o.stagnation_tolerance,
                                       NumberRange::Positive(), "",
                                       "... or when corrections stagnate below this");
+    Validate(r, o);
+  } else if (config.type == "ipm") {
+    r.SetSchemaSection("qp[ipm]");
+    IpmOptions& o = config.ipm;
+    o.step_fraction = r.Number("step_fraction", o.step_fraction, {0.0, 1.0, true, true}, "",
+                               "fraction of the way to the boundary of s, λ ≥ 0 per step");
+    o.primal_regularization =
+        r.Number("primal_regularization", o.primal_regularization, NumberRange::Positive(), "",
+                 "δ_x added to the diagonal of P in the Newton system");
+    o.dual_regularization =
+        r.Number("dual_regularization", o.dual_regularization, NumberRange::Positive(), "",
+                 "δ_y: least (2,2) diagonal of the Newton system (equality rows)");
+    o.refinement_steps = r.Integer("refinement_steps", o.refinement_steps, 0, 1000,
+                                   "iterative-refinement steps per solve");
+    o.gap_factor = r.Number("gap_factor", o.gap_factor, NumberRange::Positive(), "",
+                            "complementarity tolerance relative to the residual tolerance");
+    o.infeasibility_growth =
+        r.Number("infeasibility_growth", o.infeasibility_growth, {1.0, INFINITY, true, true}, "",
+                 "growth of the multipliers (or of x) before certificates are tested");
+    o.stall_iterations = r.Integer("stall_iterations", o.stall_iterations, 1, 1000000,
+                                   "iterations without progress before giving up");
+    ReadCertificateKeys(&r, &o);
     Validate(r, o);
   }
   r.Finish();
@@ -439,10 +468,11 @@ std::unique_ptr<QpSolver> CreateQpSolver(const QpStageConfig& config) {
     throw std::invalid_argument("unknown QP backend '" + config.type +
                                 "'; available: " + QpSolverRegistry().NameList());
   }
-  // The registry builds every backend with its default options; the two whose options the
+  // The registry builds every backend with its default options; the three whose options the
   // config sets are built here with them.
   if (config.type == "admm") return std::make_unique<AdmmSolver>(config.admm);
   if (config.type == "kkt") return std::make_unique<KktSolver>(config.kkt);
+  if (config.type == "ipm") return std::make_unique<IpmSolver>(config.ipm);
   return QpSolverRegistry().Create(config.type);
 }
 

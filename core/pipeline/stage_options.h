@@ -8,7 +8,7 @@
 // Sections and their type-specific keys (schema labels): search, simplify, corridor
 // (+ corridor[box_inflation]), timealloc (+ timealloc[refine]), formulation
 // (+ formulation[min_snap], formulation[bezier_corridor] and its time_scaling_retry map),
-// qp (+ qp[admm], qp[kkt]; other backends run with their registry defaults), robot, map,
+// qp (+ qp[admm], qp[kkt], qp[ipm]; other backends run with their registry defaults), robot, map,
 // verification, metrics.
 #pragma once
 
@@ -29,6 +29,7 @@
 #include "solvers/formulation/corridor_trajectory_optimizer.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/qp_solver.h"
 #include "timealloc/refine_allocator.h"
@@ -103,6 +104,7 @@ struct QpStageConfig {
   QpSettings settings;
   AdmmOptions admm;      // used when type == "admm"
   KktSolverOptions kkt;  // used when type == "kkt"
+  IpmOptions ipm;        // used when type == "ipm"
 };
 
 // `verification`: how the final trajectory is checked and what counts as passing.

@@ -11,6 +11,7 @@
 
 #include "core/stopwatch.h"
 #include "solvers/qp/quasidefinite_ldl.h"
+#include "solvers/qp/row_folding.h"
 
 namespace trajlab {
 
@@ -216,8 +217,6 @@ constexpr double kMinScalingNorm = 1e-4;
 constexpr double kMaxScalingNorm = 1e4;
 constexpr double kScalingTolerance = 1e-3;
 constexpr double kTiny = 1e-30;  // guards divisions and "is this vector nonzero"
-// Rows with more nonzeros stay in the KKT system (the fill test is quadratic in them).
-constexpr int kMaxFoldedRowNonzeros = 16;
 
 double LimitScalingNorm(double norm) {
   if (norm < kMinScalingNorm) return 1.0;
@@ -476,23 +475,12 @@ void AdmmRun::SplitRows() {
   kept_rows_.clear();
   folded_rows_.clear();
   kept_rows_.reserve(m_);
-  auto has_p_entry = [this](int row, int col) {  // (row < col) in P's upper pattern
-    const int* begin = p_.rowind.data() + p_.colptr[col];
-    const int* end = p_.rowind.data() + p_.colptr[col + 1];
-    return std::binary_search(begin, end, row);
-  };
   for (int i = 0; i < m_; ++i) {
     const int begin = a_rows_.colptr[i];
     const int end = a_rows_.colptr[i + 1];
-    bool fold = options_.fold_rows && kind_[i] != RowKind::kEquality &&
-                end - begin <= kMaxFoldedRowNonzeros;
-    for (int p = begin; p < end && fold; ++p) {
-      for (int r = p + 1; r < end && fold; ++r) {
-        const int a = a_rows_.rowind[p];
-        const int b = a_rows_.rowind[r];
-        fold = a == b || has_p_entry(std::min(a, b), std::max(a, b));
-      }
-    }
+    const bool fold = options_.fold_rows && kind_[i] != RowKind::kEquality &&
+                      RowFoldsWithoutFill(p_.colptr.data(), p_.rowind.data(),
+                                          a_rows_.rowind.data() + begin, end - begin);
     (fold ? folded_rows_ : kept_rows_).push_back(i);
   }
   std::vector<char> folded(m_, 0);

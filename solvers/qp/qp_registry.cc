@@ -4,6 +4,7 @@
 
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/ceres_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/nlopt_solver.h"
@@ -14,6 +15,7 @@ const Registry<QpSolver>& QpSolverRegistry() {
   static const Registry<QpSolver> registry(
       "QP backend", {
                         {"admm", [] { return std::make_unique<AdmmSolver>(); }},
+                        {"ipm", [] { return std::make_unique<IpmSolver>(); }},
                         {"ipopt", [] { return MakeIpoptSolver(); }},
                         {"nlopt", [] { return MakeNloptSolver(); }},
                         {"ceres", [] { return MakeCeresSolver(); }},

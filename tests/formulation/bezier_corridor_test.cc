@@ -35,6 +35,7 @@
 #include "solvers/formulation/corridor_trajectory_optimizer.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/nlopt_solver.h"
@@ -779,6 +780,7 @@ struct CaseOutcome {
   int tries = 0;
   double ipopt_cost = 0.0;
   double ipopt_eliminated_cost = 0.0;
+  double ipm_cost = 0.0;
   Status admm_status = Status::kSolverError;
   double admm_cost = 0.0;
 };
@@ -855,6 +857,19 @@ CaseOutcome SolveAndCheck(const Pipeline& plan, const GridMap& map, const Kinema
     EXPECT_NEAR(ipopt_eliminated.cost, ipopt_rows.cost, 1e-4 * ipopt_rows.cost) << name;
   }
 
+  // ipm (trajlab's interior point) on the same QP: it must solve every case, and to the
+  // same optimum.
+  const IpmSolver ipm;
+  const CorridorTrajectoryResult ipm_result =
+      CorridorTrajectoryOptimizer(ipm, QpSettings{}, CorridorTrajectoryOptimizerOptions{})
+          .Optimize(plan.corridor, plan.start, plan.goal, durations, limits);
+  EXPECT_EQ(ipm_result.status, Status::kSuccess) << name << " ipm: " << ipm_result.message;
+  outcome.ipm_cost = ipm_result.cost;
+  if (ipm_result.status == Status::kSuccess) {
+    ExpectAccepted(ipm_result, plan, limits, field, name + " ipm");
+    EXPECT_NEAR(ipm_result.cost, ipopt_rows.cost, 1e-3 * ipopt_rows.cost) << name;
+  }
+
   AdmmOptions admm_options;
   admm_options.polish = true;
   const AdmmSolver admm(admm_options);
@@ -881,7 +896,7 @@ void Record(const std::string& name, const CaseOutcome& o) {
   os.precision(9);
   os << name << ": boxes " << o.boxes << ", T spread " << o.duration_spread << ", retries "
      << o.tries << ", ipopt " << o.ipopt_cost << ", ipopt eliminated " << o.ipopt_eliminated_cost
-     << ", admm " << ToString(o.admm_status) << " " << o.admm_cost;
+     << ", ipm " << o.ipm_cost << ", admm " << ToString(o.admm_status) << " " << o.admm_cost;
   ::testing::Test::RecordProperty(name, os.str());
   std::cout << "[ case     ] " << os.str() << "\n";
 }

@@ -1,5 +1,5 @@
 // All backends agree on 200 random strictly convex QPs with mixed equality / inequality / box
-// rows (issue 4): admm, ipopt, nlopt, ceres on every problem, kkt on the equality-only ones
+// rows (issue 4): admm, ipopt, ipm, nlopt, ceres on every problem, kkt on the equality-only ones
 // (one in five), each against the brute-force active-set optimum (tests/qp/qp_test_support.h)
 // with the accuracy it documents (docs/qp_backends.md, "Agreement"). kkt must refuse the
 // problems with inequality rows (unsupported), never answer them.
@@ -17,6 +17,7 @@
 
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/ceres_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/nlopt_solver.h"
@@ -42,6 +43,7 @@ TEST(QpBackendsAgreement, TwoHundredRandomStrictlyConvexQps) {
   std::vector<Contender> contenders = {
       {"admm", [polished] { return std::make_unique<AdmmSolver>(polished); }, 1e-8, 1e-6, 1e-6},
       {"ipopt", [] { return MakeIpoptSolver(); }, 1e-7, 1e-6, 1e-6},
+      {"ipm", [] { return std::make_unique<IpmSolver>(); }, 1e-7, 1e-6, 1e-6},
       {"nlopt", [] { return MakeNloptSolver(); }, 1e-7, 1e-6, 1e-6},
       {"ceres", [] { return MakeCeresSolver(); }, 1e-7, 1e-6, 1e-6},
       {"kkt", [] { return std::make_unique<KktSolver>(); }, 1e-9, 1e-9, 1e-10},

@@ -1,4 +1,4 @@
-// ipopt, nlopt and ceres on the eight bundled Maros–Mészáros problems against the published
+// ipopt, ipm, nlopt and ceres on the eight bundled Maros–Mészáros problems against the published
 // optima (Maros & Mészáros 1997 report, column opt_pdf_1997 of optimal_values.csv). The
 // tolerances per backend are the ones documented in docs/qp_backends.md.
 #include <cmath>
@@ -20,7 +20,7 @@ const std::string kDir = std::string(TRAJLAB_TEST_DATA_DIR) + "/maros_meszaros/"
 
 using testing_util::PublishedMarosOptima;
 
-// Documented accuracy (docs/qp_backends.md), the same for the three backends on this set at
+// Documented accuracy (docs/qp_backends.md), the same for the four backends on this set at
 // eps_abs = eps_rel = 1e-7: objective within 1e-5·|published| (1e-7 absolute for optima near
 // 0: HS51, TAME), trajlab's r_p and r_d ≤ 1e-5.
 constexpr double kRelativeObjective = 1e-5;
@@ -76,7 +76,7 @@ std::string CaseName(const testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     Bundled, BackendsOnMarosMeszaros,
-    testing::Combine(testing::Values("ipopt", "nlopt", "ceres"),
+    testing::Combine(testing::Values("ipopt", "ipm", "nlopt", "ceres"),
                      testing::Values("GENHS28", "HS21", "HS35", "HS51", "HS76", "QAFIRO",
                                      "QPTEST", "TAME")),
     CaseName);

@@ -1,4 +1,4 @@
-// The ipopt, nlopt and ceres backends on small QPs whose optimum is known independently:
+// The ipopt, ipm, nlopt and ceres backends on small QPs whose optimum is known independently:
 // closed forms and a hand-derived active set (random QPs: qp_agreement_test.cc).
 #include <cmath>
 #include <random>
@@ -123,7 +123,7 @@ TEST(QpBackends, PrimalInfeasibleIsNotASuccess) {
     const QpSolution s = backend.make()->Solve(problem, TightSettings());
     EXPECT_NE(s.status, Status::kSuccess) << backend.name;
     EXPECT_NE(s.status, Status::kApproximate) << backend.name;  // no "finished" claim either
-    // ipopt and ceres certify infeasibility; SLSQP stalls at an infeasible point.
+    // ipopt, ipm and ceres certify infeasibility; SLSQP stalls at an infeasible point.
     const Status expected = backend.name == "nlopt" ? Status::kSolverError : Status::kInfeasible;
     EXPECT_EQ(s.status, expected) << backend.name << ": " << s.message;
   }
@@ -140,7 +140,7 @@ TEST(QpBackends, UnboundedIsNotASuccess) {
     const QpSolution s = backend.make()->Solve(problem, TightSettings());
     EXPECT_NE(s.status, Status::kSuccess) << backend.name;
     EXPECT_NE(s.status, Status::kApproximate) << backend.name;
-    // ipopt: diverging iterates; nlopt: objective below -1e20; ceres: δx certificate.
+    // ipopt: diverging iterates; nlopt: objective below -1e20; ceres, ipm: δx certificate.
     EXPECT_EQ(s.status, Status::kUnbounded) << backend.name << ": " << s.message;
   }
 }

@@ -1,6 +1,7 @@
 #include "tests/qp/qp_backends_test_util.h"
 
 #include "solvers/qp/ceres_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/ipopt_solver.h"
 #include "solvers/qp/nlopt_solver.h"
 
@@ -10,6 +11,7 @@ namespace testing_util {
 std::vector<BackendUnderTest> Backends() {
   return {
       {"ipopt", [] { return MakeIpoptSolver(); }, 1e-6},
+      {"ipm", [] { return std::make_unique<IpmSolver>(); }, 1e-6},
       {"nlopt", [] { return MakeNloptSolver(); }, 1e-6},
       {"ceres", [] { return MakeCeresSolver(); }, 1e-6},
   };

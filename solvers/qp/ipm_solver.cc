@@ -1,0 +1,571 @@
+#include "solvers/qp/ipm_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "core/stopwatch.h"
+#include "solvers/qp/quasidefinite_ldl.h"
+#include "solvers/qp/row_folding.h"
+
+namespace trajlab {
+
+bool IpmOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& text) {
+    if (why) *why = text;
+    return false;
+  };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!(step_fraction > 0.0 && step_fraction < 1.0)) return fail("step_fraction must lie in (0, 1)");
+  if (!positive(primal_regularization)) return fail("primal_regularization must be > 0");
+  if (!positive(dual_regularization)) return fail("dual_regularization must be > 0");
+  if (refinement_steps < 0) return fail("refinement_steps must be >= 0");
+  if (!positive(gap_factor)) return fail("gap_factor must be > 0");
+  if (!positive(eps_prim_inf) || !positive(eps_dual_inf)) {
+    return fail("eps_prim_inf and eps_dual_inf must be > 0");
+  }
+  if (!(infeasibility_growth > 1.0) || !std::isfinite(infeasibility_growth)) {
+    return fail("infeasibility_growth must be > 1");
+  }
+  if (stall_iterations <= 0) return fail("stall_iterations must be positive");
+  if (!positive(infinity)) return fail("infinity must be > 0");
+  return true;
+}
+
+QpCapabilities IpmSolver::capabilities() const {
+  QpCapabilities caps;
+  caps.equality_constraints = true;
+  caps.inequality_constraints = true;
+  caps.sparse = true;
+  caps.max_variables = 0;
+  caps.warm_start = false;
+  caps.duals = true;
+  caps.thread_safe = true;
+  return caps;
+}
+
+namespace {
+
+using Eigen::VectorXd;
+
+double InfNorm(const VectorXd& v) { return v.size() > 0 ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+// Refinement stops once the residual of the unregularised system is this small relative to
+// its right-hand side.
+constexpr double kRefinementTolerance = 1e-13;
+
+// One Solve() call: the scaled kept rows, the fixed-pattern KKT system and the iterates.
+class IpmRun {
+ public:
+  IpmRun(const QpProblem& problem, const QpSettings& settings, const IpmOptions& options)
+      : problem_(problem), settings_(settings), options_(options) {}
+
+  QpSolution Run();
+
+ private:
+  bool Setup(std::string* error);
+  // Newton system values for the current iterate: (1,1) = P + δ_x I, rows −D.
+  bool Factorize(std::string* error);
+  // Solves K [dx; dy] = rhs in place, refined against the unregularised matrix.
+  void SolveRefined(VectorXd* rhs);
+  // Direction for the complementarity targets c_l = s_l λ_l − target_l (likewise u).
+  void Direction(const VectorXd& c_l, const VectorXd& c_u);
+  // Largest α ≤ 1 keeping s + α ds and λ + α dλ nonnegative.
+  double MaxStep() const;
+  void FullMultipliers(const VectorXd& y_rows, VectorXd* y) const;
+  bool PrimalInfeasible(double y0_norm);
+  bool DualInfeasible(double x0_norm);
+  QpSolution Finish(Status status, const std::string& message);
+
+  const QpProblem& problem_;
+  const QpSettings& settings_;
+  const IpmOptions& options_;
+  Stopwatch watch_;
+
+  int n_ = 0;
+  int k_ = 0;                     // kept (not free) rows
+  std::vector<int> rows_;         // kept row t -> row of A
+  VectorXd scale_;                // E: row t of A is scaled by scale_[t]
+  SparseMatrix a_;                // E·A restricted to the kept rows (k × n)
+  SparseMatrix at_;               // its transpose
+  VectorXd lo_, hi_;              // scaled bounds (±inf kept)
+  std::vector<char> has_lo_, has_hi_, equality_;
+  int sides_ = 0;                 // finite inequality sides (complementarity pairs)
+
+  // Rows of the Newton system: equality rows and the inequality rows that do not fold
+  // (solvers/qp/row_folding.h); kkt_index_[t] = n + position, or −1 for a folded row, whose
+  // W_t·A_tᵀA_t goes into the (1,1) block instead.
+  std::vector<int> kkt_index_;
+  struct FoldedEntry {
+    int position;        // value position in kkt_
+    int row;             // kept row t
+    double coefficient;  // A_ta·A_tb
+  };
+  std::vector<FoldedEntry> folded_entries_;
+  SparseMatrix kkt_;              // upper triangle of [P + Σ_folded W A_tᵀA_t + δI, A_Kᵀ; A_K, −D]
+  std::vector<double> base_values_;
+  std::vector<int> diagonal_;     // value position of each diagonal entry
+  QuasiDefiniteLdl ldl_;
+  VectorXd d_true_;               // D without regularisation (0 on equality rows)
+
+  // Iterates (scaled rows) and residuals.
+  VectorXd x_, y_, s_lo_, s_hi_, z_lo_, z_hi_;
+  VectorXd w_, px_, aty_, r_d_, r_lo_, r_hi_, r_eq_, weight_;
+  // Direction and work buffers.
+  VectorXd dx_, dy_, ds_lo_, ds_hi_, dz_lo_, dz_hi_, rhs_, rhs_copy_, work_, adx_, c_lo_, c_hi_,
+      row_work_;
+  int iterations_ = 0;
+};
+
+bool IpmRun::Setup(std::string* error) {
+  n_ = problem_.num_variables();
+  const int m = problem_.num_constraints();
+  const double inf = options_.infinity;
+  // Row norms of A.
+  VectorXd row_norm = VectorXd::Zero(m);
+  for (int col = 0; col < problem_.A.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(problem_.A, col); it; ++it) {
+      row_norm[it.row()] = std::max(row_norm[it.row()], std::abs(it.value()));
+    }
+  }
+  std::vector<int> kept_of_row(m, -1);
+  for (int i = 0; i < m; ++i) {
+    const bool lo = problem_.l[i] > -inf;
+    const bool hi = problem_.u[i] < inf;
+    if (!lo && !hi) continue;
+    if (row_norm[i] == 0.0) {
+      // 0 ∈ [l, u] or the problem is infeasible; either way the row has no variable.
+      if ((lo && problem_.l[i] > 0.0) || (hi && problem_.u[i] < 0.0)) {
+        std::ostringstream os;
+        os << "row " << i << " has no coefficients but excludes 0";
+        *error = os.str();
+        return false;
+      }
+      continue;
+    }
+    kept_of_row[i] = static_cast<int>(rows_.size());
+    rows_.push_back(i);
+  }
+  k_ = static_cast<int>(rows_.size());
+  scale_.resize(k_);
+  lo_.resize(k_);
+  hi_.resize(k_);
+  has_lo_.assign(k_, 0);
+  has_hi_.assign(k_, 0);
+  equality_.assign(k_, 0);
+  for (int t = 0; t < k_; ++t) {
+    const int i = rows_[t];
+    scale_[t] = 1.0 / row_norm[i];
+    const bool lo = problem_.l[i] > -inf;
+    const bool hi = problem_.u[i] < inf;
+    lo_[t] = lo ? problem_.l[i] * scale_[t] : -INFINITY;
+    hi_[t] = hi ? problem_.u[i] * scale_[t] : INFINITY;
+    if (lo && hi && problem_.l[i] == problem_.u[i]) {
+      equality_[t] = 1;
+    } else {
+      has_lo_[t] = lo;
+      has_hi_[t] = hi;
+      sides_ += (lo ? 1 : 0) + (hi ? 1 : 0);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(problem_.A.nonZeros());
+  for (int col = 0; col < problem_.A.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(problem_.A, col); it; ++it) {
+      const int t = kept_of_row[it.row()];
+      if (t >= 0) entries.emplace_back(t, col, it.value() * scale_[t]);
+    }
+  }
+  a_.resize(k_, n_);
+  a_.setFromTriplets(entries.begin(), entries.end());
+  at_ = a_.transpose();
+
+  // Which inequality rows fold into the (1,1) block (no fill: their columns pairwise in P).
+  const SparseMatrix& P = problem_.P;
+  const SparseMatrix a_rows = SparseMatrix(a_.transpose());  // column t = row t of A
+  kkt_index_.assign(k_, -1);
+  int kept = 0;
+  for (int t = 0; t < k_; ++t) {
+    const int begin = a_rows.outerIndexPtr()[t];
+    const int count = a_rows.outerIndexPtr()[t + 1] - begin;
+    const bool fold = !equality_[t] &&
+                      RowFoldsWithoutFill(P.outerIndexPtr(), P.innerIndexPtr(),
+                                          a_rows.innerIndexPtr() + begin, count);
+    if (!fold) kkt_index_[t] = n_ + kept++;
+  }
+  // Upper triangle of the KKT matrix: P's upper entries, every diagonal, and column
+  // kkt_index_[t] holding row t of A for the rows that stay.
+  const int size = n_ + kept;
+  entries.clear();
+  entries.reserve(P.nonZeros() + a_.nonZeros() + size);
+  for (int col = 0; col < P.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(P, col); it; ++it) {
+      entries.emplace_back(it.row(), col, it.value());
+    }
+  }
+  for (int j = 0; j < size; ++j) entries.emplace_back(j, j, 0.0);
+  for (int col = 0; col < a_.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(a_, col); it; ++it) {
+      const int index = kkt_index_[it.row()];
+      if (index >= 0) entries.emplace_back(col, index, it.value());
+    }
+  }
+  kkt_.resize(size, size);
+  kkt_.setFromTriplets(entries.begin(), entries.end());
+  kkt_.makeCompressed();
+  base_values_.assign(kkt_.valuePtr(), kkt_.valuePtr() + kkt_.nonZeros());
+  diagonal_.resize(size);
+  for (int col = 0; col < size; ++col) {
+    diagonal_[col] = kkt_.outerIndexPtr()[col + 1] - 1;  // rows sorted, diagonal last
+  }
+  // Where W_t·A_ta·A_tb of a folded row lands (a ≤ b: column b, row a).
+  auto position = [this](int a, int b) {
+    const int* begin = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[b];
+    const int* end = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[b + 1];
+    return static_cast<int>(std::lower_bound(begin, end, a) - kkt_.innerIndexPtr());
+  };
+  folded_entries_.clear();
+  for (int t = 0; t < k_; ++t) {
+    if (kkt_index_[t] >= 0) continue;
+    const int begin = a_rows.outerIndexPtr()[t];
+    const int end = a_rows.outerIndexPtr()[t + 1];
+    for (int p = begin; p < end; ++p) {
+      for (int r = p; r < end; ++r) {
+        const int a = a_rows.innerIndexPtr()[p];
+        const int b = a_rows.innerIndexPtr()[r];
+        folded_entries_.push_back({position(std::min(a, b), std::max(a, b)), t,
+                                   a_rows.valuePtr()[p] * a_rows.valuePtr()[r]});
+      }
+    }
+  }
+  if (!ldl_.Analyze(size, kkt_.outerIndexPtr(), kkt_.innerIndexPtr(), error)) return false;
+
+  // Starting point: x = 0, slacks at least 1 away from their bounds, unit multipliers.
+  x_ = VectorXd::Zero(n_);
+  y_ = VectorXd::Zero(k_);
+  s_lo_ = VectorXd::Ones(k_);
+  s_hi_ = VectorXd::Ones(k_);
+  z_lo_ = VectorXd::Zero(k_);
+  z_hi_ = VectorXd::Zero(k_);
+  for (int t = 0; t < k_; ++t) {
+    if (has_lo_[t]) s_lo_[t] = std::max(1.0, -lo_[t]), z_lo_[t] = 1.0;
+    if (has_hi_[t]) s_hi_[t] = std::max(1.0, hi_[t]), z_hi_[t] = 1.0;
+    y_[t] = z_hi_[t] - z_lo_[t];
+  }
+  for (VectorXd* v : {&w_, &r_lo_, &r_hi_, &r_eq_, &weight_, &d_true_, &dy_, &ds_lo_, &ds_hi_,
+                      &dz_lo_, &dz_hi_, &adx_, &c_lo_, &c_hi_}) {
+    v->setZero(k_);
+  }
+  for (VectorXd* v : {&px_, &aty_, &r_d_, &dx_}) v->setZero(n_);
+  rhs_.setZero(size);
+  rhs_copy_.setZero(size);
+  work_.setZero(size);
+  row_work_.setZero(k_);
+  return true;
+}
+
+bool IpmRun::Factorize(std::string* error) {
+  // First with the exact D = 1/W. A zero pivot (rows dependent at an almost active set,
+  // typical of infeasible problems) is retried with D kept ≥ δ_y, then with 100× both
+  // regularisations; the refinement always works against the exact D.
+  for (int t = 0; t < k_; ++t) {
+    if (equality_[t]) {
+      d_true_[t] = 0.0;
+      continue;
+    }
+    double w = 0.0;
+    if (has_lo_[t]) w += z_lo_[t] / s_lo_[t];
+    if (has_hi_[t]) w += z_hi_[t] / s_hi_[t];
+    weight_[t] = w;
+    d_true_[t] = 1.0 / w;
+  }
+  double regularization_x = options_.primal_regularization;
+  double floor_y = 0.0;
+  for (int attempt = 0;; ++attempt) {
+    double* values = kkt_.valuePtr();
+    std::copy(base_values_.begin(), base_values_.end(), values);
+    for (int j = 0; j < n_; ++j) values[diagonal_[j]] += regularization_x;
+    for (const FoldedEntry& e : folded_entries_) values[e.position] += weight_[e.row] * e.coefficient;
+    for (int t = 0; t < k_; ++t) {
+      const int index = kkt_index_[t];
+      if (index < 0) continue;
+      const double d = equality_[t] ? options_.dual_regularization : d_true_[t];
+      values[diagonal_[index]] = -std::max(d, floor_y);
+    }
+    if (ldl_.Factorize(values, error)) return true;
+    if (attempt == 2) return false;
+    if (attempt == 1) regularization_x *= 100.0;
+    floor_y = attempt == 0 ? options_.dual_regularization : 100.0 * floor_y;
+  }
+}
+
+void IpmRun::SolveRefined(VectorXd* rhs) {
+  VectorXd& b = rhs_copy_;
+  b = *rhs;
+  ldl_.Solve(rhs->data());
+  for (int step = 0; step < options_.refinement_steps; ++step) {
+    // work = b − K_true·z, K_true = [P + A_Fᵀ W A_F, A_Kᵀ; A_K, −D_true] (no δ).
+    const auto zx = rhs->head(n_);
+    row_work_.noalias() = a_ * zx;
+    for (int t = 0; t < k_; ++t) {
+      const int index = kkt_index_[t];
+      if (index < 0) {
+        row_work_[t] *= weight_[t];  // folded: W_t·A_t z_x
+      } else {
+        work_[index] = row_work_[t] - d_true_[t] * (*rhs)[index];
+        row_work_[t] = (*rhs)[index];  // kept: its multiplier
+      }
+    }
+    work_.head(n_).noalias() = problem_.P.selfadjointView<Eigen::Upper>() * zx;
+    work_.head(n_).noalias() += at_ * row_work_;
+    work_ = b - work_;
+    // Already exact to working precision: the regularisation did not matter here.
+    if (InfNorm(work_) <= kRefinementTolerance * std::max(InfNorm(b), 1e-300)) break;
+    ldl_.Solve(work_.data());
+    *rhs += work_;
+  }
+}
+
+void IpmRun::Direction(const VectorXd& c_lo, const VectorXd& c_hi) {
+  // dy = g + W·A dx on inequality rows: a kept row's equation is A dx − W⁻¹dy = −g/W; a folded
+  // one moves Aᵀ(g + W A dx) into the first block, i.e. −A_tᵀg_t onto its right-hand side.
+  row_work_.setZero();
+  for (int t = 0; t < k_; ++t) {
+    const int index = kkt_index_[t];
+    if (equality_[t]) {
+      rhs_[index] = -r_eq_[t];
+      continue;
+    }
+    double g = 0.0;
+    if (has_lo_[t]) g += (c_lo[t] + z_lo_[t] * r_lo_[t]) / s_lo_[t];
+    if (has_hi_[t]) g += (-c_hi[t] + z_hi_[t] * r_hi_[t]) / s_hi_[t];
+    if (index >= 0) {
+      rhs_[index] = -g / weight_[t];
+    } else {
+      row_work_[t] = g;
+    }
+  }
+  rhs_.head(n_).noalias() = -r_d_ - at_ * row_work_;
+  SolveRefined(&rhs_);
+  dx_ = rhs_.head(n_);
+  adx_.noalias() = a_ * dx_;
+  for (int t = 0; t < k_; ++t) {
+    if (equality_[t]) {
+      dy_[t] = rhs_[kkt_index_[t]];
+      continue;
+    }
+    ds_lo_[t] = dz_lo_[t] = ds_hi_[t] = dz_hi_[t] = 0.0;
+    if (has_lo_[t]) {
+      ds_lo_[t] = adx_[t] + r_lo_[t];
+      dz_lo_[t] = (-c_lo[t] - z_lo_[t] * ds_lo_[t]) / s_lo_[t];
+    }
+    if (has_hi_[t]) {
+      ds_hi_[t] = -r_hi_[t] - adx_[t];
+      dz_hi_[t] = (-c_hi[t] - z_hi_[t] * ds_hi_[t]) / s_hi_[t];
+    }
+    dy_[t] = dz_hi_[t] - dz_lo_[t];
+  }
+}
+
+double IpmRun::MaxStep() const {
+  double alpha = 1.0;
+  auto limit = [&alpha](double v, double dv) {
+    if (dv < 0.0) alpha = std::min(alpha, -v / dv);
+  };
+  for (int t = 0; t < k_; ++t) {
+    if (has_lo_[t]) limit(s_lo_[t], ds_lo_[t]), limit(z_lo_[t], dz_lo_[t]);
+    if (has_hi_[t]) limit(s_hi_[t], ds_hi_[t]), limit(z_hi_[t], dz_hi_[t]);
+  }
+  return alpha;
+}
+
+void IpmRun::FullMultipliers(const VectorXd& y_rows, VectorXd* y) const {
+  y->setZero(problem_.num_constraints());
+  for (int t = 0; t < k_; ++t) (*y)[rows_[t]] = y_rows[t] * scale_[t];
+}
+
+// Farkas: δy with ‖Aᵀδy‖∞ ≤ ε‖δy‖∞ and uᵀδy⁺ + lᵀδy⁻ ≤ −ε‖δy‖∞ (no side of a missing bound),
+// tested on y itself and on the last step's dy once ‖y‖ has grown by infeasibility_growth.
+bool IpmRun::PrimalInfeasible(double y0_norm) {
+  if (!(InfNorm(y_) > options_.infeasibility_growth * std::max(1.0, y0_norm))) return false;
+  auto certifies = [this](const VectorXd& direction) {
+    const double norm = InfNorm(direction);
+    if (!(norm > 0.0)) return false;
+    const double eps = options_.eps_prim_inf;
+    double support = 0.0;
+    for (int t = 0; t < k_; ++t) {
+      const double dy = direction[t] / norm;
+      if (dy > 0.0) {
+        if (!std::isfinite(hi_[t])) return false;
+        support += hi_[t] * dy;
+      } else if (dy < 0.0) {
+        if (!std::isfinite(lo_[t])) return false;
+        support += lo_[t] * dy;
+      }
+    }
+    if (!(support <= -eps)) return false;
+    return InfNorm(at_ * direction) / norm <= eps;
+  };
+  return certifies(y_) || certifies(dy_);
+}
+
+// Recession direction δx = x/‖x‖: ‖Pδx‖∞ ≤ ε, qᵀδx ≤ −ε, Aδx within the rows' recession cones.
+bool IpmRun::DualInfeasible(double x0_norm) {
+  const double norm = InfNorm(x_);
+  if (!(norm > options_.infeasibility_growth * std::max(1.0, x0_norm))) return false;
+  const double eps = options_.eps_dual_inf;
+  const VectorXd dx = x_ / norm;
+  if (!(problem_.q.dot(dx) <= -eps)) return false;
+  if (InfNorm(problem_.P.selfadjointView<Eigen::Upper>() * dx) > eps) return false;
+  const VectorXd adx = a_ * dx;
+  for (int t = 0; t < k_; ++t) {
+    if (std::isfinite(hi_[t]) && adx[t] > eps) return false;
+    if (std::isfinite(lo_[t]) && adx[t] < -eps) return false;
+  }
+  return true;
+}
+
+QpSolution IpmRun::Finish(Status status, const std::string& message) {
+  QpSolution solution;
+  solution.status = status;
+  solution.message = message;
+  solution.iterations = iterations_;
+  solution.x = x_;
+  FullMultipliers(y_, &solution.y);
+  return solution;
+}
+
+QpSolution IpmRun::Run() {
+  std::string error;
+  if (!Setup(&error)) {
+    if (error.find("excludes 0") != std::string::npos) {
+      return Finish(Status::kInfeasible, "ipm: " + error);
+    }
+    return Finish(Status::kSolverError, "ipm setup: " + error);
+  }
+  const double y0_norm = InfNorm(y_);
+  const double x0_norm = 1.0;
+  double best_merit = INFINITY;
+  int stalled = 0;
+  VectorXd y_full;
+  for (int iter = 0;; ++iter) {
+    iterations_ = iter;
+    // Residuals of the current iterate.
+    w_.noalias() = a_ * x_;
+    px_.noalias() = problem_.P.selfadjointView<Eigen::Upper>() * x_;
+    aty_.noalias() = at_ * y_;
+    r_d_ = px_ + problem_.q + aty_;
+    double complementarity = 0.0;
+    double primal = 0.0;
+    for (int t = 0; t < k_; ++t) {
+      if (equality_[t]) {
+        r_eq_[t] = w_[t] - lo_[t];
+        primal = std::max(primal, std::abs(r_eq_[t]));
+        continue;
+      }
+      if (has_lo_[t]) {
+        r_lo_[t] = w_[t] - s_lo_[t] - lo_[t];
+        complementarity += s_lo_[t] * z_lo_[t];
+        primal = std::max(primal, std::abs(r_lo_[t]));
+      }
+      if (has_hi_[t]) {
+        r_hi_[t] = w_[t] + s_hi_[t] - hi_[t];
+        complementarity += s_hi_[t] * z_hi_[t];
+        primal = std::max(primal, std::abs(r_hi_[t]));
+      }
+    }
+    // Termination on the gap, then on trajlab's own residuals of the unscaled problem (only
+    // evaluated once the gap is small: it allocates).
+    const double magnitude = std::max(std::abs(x_.dot(px_)), std::abs(problem_.q.dot(x_)));
+    const double gap_tolerance =
+        options_.gap_factor * (settings_.eps_abs + settings_.eps_rel * magnitude);
+    if (complementarity <= gap_tolerance) {
+      FullMultipliers(y_, &y_full);
+      if (ResidualsWithinTolerance(problem_, x_, y_full, settings_)) {
+        return Finish(Status::kSuccess, "");
+      }
+    }
+    if (PrimalInfeasible(y0_norm)) {
+      std::ostringstream os;
+      os << "ipm: primal infeasibility certificate at iteration " << iter;
+      return Finish(Status::kInfeasible, os.str());
+    }
+    if (DualInfeasible(x0_norm)) {
+      std::ostringstream os;
+      os << "ipm: dual infeasibility certificate (unbounded below) at iteration " << iter;
+      return Finish(Status::kUnbounded, os.str());
+    }
+    const double merit = std::max({primal, InfNorm(r_d_), complementarity});
+    if (merit < 0.99 * best_merit) {
+      best_merit = merit;
+      stalled = 0;
+    } else if (++stalled >= options_.stall_iterations) {
+      std::ostringstream os;
+      os << "ipm: no progress for " << stalled << " iterations (r_p = " << primal
+         << ", r_d = " << InfNorm(r_d_) << ", complementarity = " << complementarity
+         << ", scaled)";
+      return Finish(Status::kSolverError, os.str());
+    }
+    if (iter >= settings_.max_iter) {
+      std::ostringstream os;
+      os << "ipm: iteration limit of " << settings_.max_iter << " reached (r_p = " << primal
+         << ", complementarity = " << complementarity << ", scaled)";
+      return Finish(Status::kIterationLimit, os.str());
+    }
+    if (settings_.time_limit > 0.0 && watch_.Seconds() > settings_.time_limit) {
+      std::ostringstream os;
+      os << "ipm: time limit of " << settings_.time_limit << " s reached after " << iter
+         << " iterations";
+      return Finish(Status::kTimeLimit, os.str());
+    }
+    if (!Factorize(&error)) return Finish(Status::kSolverError, "ipm factorisation: " + error);
+
+    // Predictor (affine scaling): complementarity targets 0.
+    const double mu = sides_ > 0 ? complementarity / sides_ : 0.0;
+    for (int t = 0; t < k_; ++t) {
+      c_lo_[t] = has_lo_[t] ? s_lo_[t] * z_lo_[t] : 0.0;
+      c_hi_[t] = has_hi_[t] ? s_hi_[t] * z_hi_[t] : 0.0;
+    }
+    Direction(c_lo_, c_hi_);
+    double alpha = MaxStep();
+    if (sides_ > 0) {
+      double mu_affine = 0.0;
+      for (int t = 0; t < k_; ++t) {
+        if (has_lo_[t]) mu_affine += (s_lo_[t] + alpha * ds_lo_[t]) * (z_lo_[t] + alpha * dz_lo_[t]);
+        if (has_hi_[t]) mu_affine += (s_hi_[t] + alpha * ds_hi_[t]) * (z_hi_[t] + alpha * dz_hi_[t]);
+      }
+      mu_affine /= sides_;
+      const double ratio = mu > 0.0 ? mu_affine / mu : 0.0;
+      const double centering = ratio * ratio * ratio;
+      // Corrector: targets σμ, with the second-order term of the predictor.
+      for (int t = 0; t < k_; ++t) {
+        if (has_lo_[t]) c_lo_[t] += ds_lo_[t] * dz_lo_[t] - centering * mu;
+        if (has_hi_[t]) c_hi_[t] += ds_hi_[t] * dz_hi_[t] - centering * mu;
+      }
+      Direction(c_lo_, c_hi_);
+      alpha = std::min(1.0, options_.step_fraction * MaxStep());
+    }
+    x_ += alpha * dx_;
+    for (int t = 0; t < k_; ++t) {
+      if (equality_[t]) {
+        y_[t] += alpha * dy_[t];
+        continue;
+      }
+      if (has_lo_[t]) s_lo_[t] += alpha * ds_lo_[t], z_lo_[t] += alpha * dz_lo_[t];
+      if (has_hi_[t]) s_hi_[t] += alpha * ds_hi_[t], z_hi_[t] += alpha * dz_hi_[t];
+      y_[t] = z_hi_[t] - z_lo_[t];
+    }
+  }
+}
+
+}  // namespace
+
+QpSolution IpmSolver::DoSolve(const QpProblem& problem, const QpSettings& settings) const {
+  QpSolution rejected;
+  if (RejectInvalidOptions(options_, name(), &rejected)) return rejected;
+  IpmRun run(problem, settings, options_);
+  return run.Run();
+}
+
+}  // namespace trajlab

@@ -1,0 +1,68 @@
+// Backend `ipm`: trajlab's own primal-dual interior-point method for the common QP form
+//   minimise ½xᵀPx + qᵀx  subject to  l ≤ Ax ≤ u,
+// Mehrotra's predictor-corrector (Mehrotra, "On the implementation of a primal-dual interior
+// point method", SIAM J. Optim. 2 (1992); for QPs as in Nocedal & Wright, Numerical
+// Optimization, 2nd ed., §16.6, Algorithm 16.4), written from the algorithm, not from any code.
+//
+// Every finite side of an inequality row gets a slack and a multiplier,
+//   A_i x − s_l = l_i, A_i x + s_u = u_i,  s, λ ≥ 0,  y_i = λ_u − λ_l  (OSQP's sign convention),
+// equality rows (l = u) a free multiplier; free rows are dropped. Eliminating the slacks and
+// their multipliers from each Newton system leaves one quasi-definite system
+//   [P + δ_x I, Aᵀ; A, −D] [dx; dy] = [−r_d; −g/W],   D_i = 1/W_i,  W_i = λ_l/s_l + λ_u/s_u
+// (D_i = δ_y on equality rows), whose sparsity pattern never changes: AMD and the symbolic
+// LDLᵀ (solvers/qp/quasidefinite_ldl.h) run once, and each iteration is one numeric
+// factorisation and two solves (predictor, corrector), each refined against the unregularised
+// system. Rows of A are scaled to unit ∞-norm first.
+//
+// Termination: trajlab's own residual test (ResidualsWithinTolerance: r_p, r_d within
+// eps_abs + eps_rel·scale) AND a complementarity Σ sλ below gap_factor × (eps_abs + eps_rel ×
+// the objective's magnitude) — an interior point with a large gap passes the residual tests
+// without being optimal. Infeasibility: the same certificates as admm (Farkas direction
+// y/‖y‖ once ‖y‖ has grown by infeasibility_growth; a recession direction x/‖x‖ once ‖x‖ has),
+// else a stall (no progress for stall_iterations) ends with kSolverError at the last point.
+#pragma once
+
+#include <string>
+
+#include "solvers/qp/qp_solver.h"
+
+namespace trajlab {
+
+// The tolerances eps_abs / eps_rel, max_iter and time_limit come from QpSettings.
+struct IpmOptions {
+  double step_fraction = 0.995;    // τ ∈ (0, 1): fraction of the way to the boundary of s, λ ≥ 0
+  double primal_regularization = 1e-9;  // δ_x > 0 on the (1,1) block (P may be singular)
+  double dual_regularization = 1e-9;    // δ_y > 0 on equality rows (A may be rank deficient)
+  int refinement_steps = 2;        // iterative-refinement steps per solve against δ = 0
+  double gap_factor = 1e-2;        // complementarity tolerance, relative to the residual one
+  double eps_prim_inf = 1e-6;      // tolerance of the primal infeasibility certificate
+  double eps_dual_inf = 1e-6;      // tolerance of the dual infeasibility certificate
+  double infeasibility_growth = 1e3;  // ‖y‖ (or ‖x‖) must have grown by this factor before
+                                      // a certificate is tested (the tests themselves are
+                                      // strict; this only saves their cost early on)
+  int stall_iterations = 30;       // consecutive iterations without a 1 % decrease of the
+                                   // merit max(r_p, r_d, μ) before giving up
+  double infinity = 1e20;          // |bound| ≥ this counts as ±∞
+
+  bool IsValid(std::string* why) const;
+};
+
+class IpmSolver : public QpSolver {
+ public:
+  IpmSolver() = default;
+  explicit IpmSolver(const IpmOptions& options) : options_(options) {}
+
+  std::string name() const override { return "ipm"; }
+  QpCapabilities capabilities() const override;
+  const IpmOptions& options() const { return options_; }
+
+ protected:
+  // Stateless: every buffer lives in the call, so concurrent Solve() calls are safe.
+  // `iterations` counts Newton iterations (one factorisation each).
+  QpSolution DoSolve(const QpProblem& problem, const QpSettings& settings) const override;
+
+ private:
+  IpmOptions options_;
+};
+
+}  // namespace trajlab

@@ -1,0 +1,173 @@
+// The ipm backend against independent truth beyond the shared backend suites (closed forms,
+// 200 random QPs vs brute force, Maros–Mészáros: qp_backends_test): the kkt backend on
+// equality-only trajectory QPs, weak duality on the project's corridor and min-snap QPs (a
+// primal-feasible x and sign-correct y with zero gap is optimal whatever solver found it),
+// an infeasible corridor QP, rows without coefficients and the options contract.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bench/commands/qp_bench_command.h"
+#include "solvers/formulation/bezier_corridor.h"
+#include "solvers/formulation/min_snap.h"
+#include "solvers/qp/ipm_solver.h"
+#include "solvers/qp/kkt_solver.h"
+#include "tests/qp/qp_test_support.h"
+
+namespace trajlab {
+namespace {
+
+QpSettings Tolerance(double eps) {
+  QpSettings settings;
+  settings.eps_abs = settings.eps_rel = eps;
+  return settings;
+}
+
+// Real trajectory QPs, equality-only (min_snap through a polyline, degree 7): the kkt
+// backend's refined direct solve is the reference.
+TEST(IpmTest, EqualityOnlyMinSnapQpsMatchTheKktBackend) {
+  for (int segments : {3, 8, 20}) {
+    MinSnapInput input;
+    input.waypoints.resize(2, segments + 1);
+    input.durations.resize(segments);
+    for (int j = 0; j <= segments; ++j) {
+      input.waypoints.col(j) = Eigen::Vector2d(j * 1.0, (j % 3) * 0.7 - 0.5 * (j % 2));
+      if (j < segments) input.durations[j] = 1.0 + 0.5 * (j % 4);
+    }
+    QpProblem problem;
+    std::string message;
+    ASSERT_EQ(BuildMinSnapQp(input, &problem, &message), Status::kSuccess) << message;
+    const QpSolution kkt = KktSolver().Solve(problem, Tolerance(1e-10));
+    ASSERT_EQ(kkt.status, Status::kSuccess) << kkt.message;
+    const QpSolution ipm = IpmSolver().Solve(problem, Tolerance(1e-9));
+    ASSERT_EQ(ipm.status, Status::kSuccess) << segments << " segments: " << ipm.message;
+    const double scale = 1.0 + kkt.x.cwiseAbs().maxCoeff();
+    EXPECT_LE((ipm.x - kkt.x).cwiseAbs().maxCoeff(), 1e-6 * scale) << segments << " segments";
+    EXPECT_NEAR(ipm.objective, kkt.objective, 1e-8 * (1.0 + std::abs(kkt.objective)))
+        << segments << " segments";
+  }
+}
+
+// Weak duality: a primal-feasible x and a y with the right signs that satisfy stationarity
+// (r_p, r_d ≈ 0) bound the optimum from both sides up to the duality gap
+// |xᵀPx + qᵀx + uᵀy⁺ + lᵀy⁻|, so with trajlab's own r_p, r_d and gap near 0 the point is
+// optimal, whichever solver produced it. Checked on every trajectory QP of the qp-bench set
+// (min_snap, min_snap_ineq, and Bezier corridor QPs of three generated homes).
+TEST(IpmTest, TrajectoryQpsEndAtACertifiedOptimum) {
+  std::vector<QpBenchProblem> problems;
+  std::string error;
+  ASSERT_TRUE(BuildQpBenchProblems("", &problems, &error)) << error;
+  int trajectory_problems = 0;
+  for (const QpBenchProblem& p : problems) {
+    if (p.family == "maros_meszaros") continue;
+    ++trajectory_problems;
+    const QpSolution s = IpmSolver().Solve(p.problem, Tolerance(1e-7));
+    ASSERT_EQ(s.status, Status::kSuccess) << p.name << ": " << s.message;
+    const double magnitude = std::max(1.0, std::abs(s.objective));
+    EXPECT_LE(s.residuals.primal, 1e-6) << p.name;
+    EXPECT_LE(s.residuals.dual, 1e-5 * magnitude) << p.name;
+    EXPECT_LE(s.residuals.gap, 1e-6 * magnitude) << p.name;
+    // Sign-correct multipliers: y ≥ 0 only where the upper bound is finite, y ≤ 0 only where
+    // the lower bound is.
+    for (Eigen::Index i = 0; i < s.y.size(); ++i) {
+      if (s.y[i] > 1e-9) {
+        EXPECT_TRUE(std::isfinite(p.problem.u[i])) << p.name << " row " << i;
+      }
+      if (s.y[i] < -1e-9) {
+        EXPECT_TRUE(std::isfinite(p.problem.l[i])) << p.name << " row " << i;
+      }
+    }
+  }
+  EXPECT_EQ(trajectory_problems, 9);
+}
+
+// The L-shaped corridor of the formulation tests with times no robot can meet (3 m and
+// 3.6 m in 2 s each at v_max = 0.5 m/s): a Farkas certificate, not a stall.
+TEST(IpmTest, InfeasibleCorridorQpGetsACertificate) {
+  BezierCorridorInput input;
+  input.boxes = {AxisAlignedBox{Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.2, 0.4)},
+                 AxisAlignedBox{Eigen::Vector2d(2.8, 0.0), Eigen::Vector2d(3.2, 4.0)}};
+  input.durations = Eigen::Vector2d(2.0, 2.0);
+  input.start = Eigen::Vector2d(0.2, 0.2);
+  input.goal = Eigen::Vector2d(3.0, 3.8);
+  input.limits.v_max = 0.5;
+  input.limits.a_max = 0.5;
+  BezierCorridorFormulation formulation;
+  QpProblem problem;
+  std::string message;
+  ASSERT_EQ(formulation.Build(input, &problem, &message), Status::kSuccess) << message;
+  const QpSolution s = IpmSolver().Solve(problem, Tolerance(1e-6));
+  EXPECT_EQ(s.status, Status::kInfeasible) << s.message;
+  EXPECT_NE(s.message.find("certificate"), std::string::npos) << s.message;
+  // The certificate direction names limit rows (what the retry reacts to).
+  const std::vector<TightConstraint> tight = formulation.TightestConstraints(problem, s, 3);
+  ASSERT_FALSE(tight.empty());
+  EXPECT_TRUE(tight[0].label.kind == RowLabel::Kind::kVelocity ||
+              tight[0].label.kind == RowLabel::Kind::kAcceleration)
+      << tight[0].description;
+}
+
+// A row without coefficients is 0 ≤ … ≤ 0-style: harmless when 0 ∈ [l, u], a proof of
+// infeasibility otherwise. A free row (both bounds infinite) is ignored.
+TEST(IpmTest, RowsWithoutCoefficientsAndFreeRows) {
+  Eigen::MatrixXd A(3, 2);
+  A << 1, 0,
+       0, 0,
+       1, 1;
+  const Eigen::VectorXd q = Eigen::Vector2d(-2.0, -2.0);
+  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(2, 2);
+  // min ½‖x‖² − 2(x1 + x2) s.t. x1 ≤ 1, −1 ≤ 0 ≤ 1, x1 + x2 free: x* = (1, 2).
+  QpProblem ok = testing_util::DenseQp(P, q, A, Eigen::Vector3d(-INFINITY, -1.0, -INFINITY),
+                                       Eigen::Vector3d(1.0, 1.0, INFINITY));
+  const QpSolution solved = IpmSolver().Solve(ok, Tolerance(1e-9));
+  ASSERT_EQ(solved.status, Status::kSuccess) << solved.message;
+  EXPECT_NEAR(solved.x[0], 1.0, 1e-7);
+  EXPECT_NEAR(solved.x[1], 2.0, 1e-7);
+  EXPECT_NEAR(solved.y[0], 1.0, 1e-6);  // Px + q + Aᵀy = 0 on the active row
+  EXPECT_EQ(solved.y[1], 0.0);
+  EXPECT_EQ(solved.y[2], 0.0);
+
+  QpProblem impossible = ok;
+  impossible.l[1] = 0.5;  // 0·x ≥ 0.5
+  const QpSolution refused = IpmSolver().Solve(impossible, Tolerance(1e-9));
+  EXPECT_EQ(refused.status, Status::kInfeasible) << refused.message;
+  EXPECT_NE(refused.message.find("row 1"), std::string::npos) << refused.message;
+}
+
+TEST(IpmTest, InvalidOptionsSayWhich) {
+  struct Case {
+    const char* field;
+    void (*set)(IpmOptions*);
+  };
+  const Case cases[] = {
+      {"step_fraction", [](IpmOptions* o) { o->step_fraction = 1.0; }},
+      {"primal_regularization", [](IpmOptions* o) { o->primal_regularization = 0.0; }},
+      {"dual_regularization", [](IpmOptions* o) { o->dual_regularization = -1.0; }},
+      {"refinement_steps", [](IpmOptions* o) { o->refinement_steps = -1; }},
+      {"gap_factor", [](IpmOptions* o) { o->gap_factor = NAN; }},
+      {"eps_prim_inf", [](IpmOptions* o) { o->eps_prim_inf = 0.0; }},
+      {"infeasibility_growth", [](IpmOptions* o) { o->infeasibility_growth = 1.0; }},
+      {"stall_iterations", [](IpmOptions* o) { o->stall_iterations = 0; }},
+      {"infinity", [](IpmOptions* o) { o->infinity = 0.0; }},
+  };
+  const QpProblem problem =
+      testing_util::DenseQp(Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Ones(1),
+                            Eigen::MatrixXd::Ones(1, 1), -Eigen::VectorXd::Ones(1),
+                            Eigen::VectorXd::Ones(1));
+  std::string why;
+  EXPECT_TRUE(IpmOptions{}.IsValid(&why)) << why;
+  for (const Case& c : cases) {
+    IpmOptions options;
+    c.set(&options);
+    EXPECT_FALSE(options.IsValid(&why)) << c.field;
+    EXPECT_NE(why.find(c.field), std::string::npos) << c.field << ": " << why;
+    const QpSolution s = IpmSolver(options).Solve(problem, Tolerance(1e-6));
+    EXPECT_EQ(s.status, Status::kInvalidInput) << c.field;
+    EXPECT_NE(s.message.find("ipm options"), std::string::npos) << s.message;
+  }
+}
+
+}  // namespace
+}  // namespace trajlab
