@@ -20,8 +20,14 @@ bool TrajectoryVerificationOptions::IsValid(std::string* why) const {
 
 namespace {
 
+// DistanceField::Clearance is Lipschitz with a constant ≤ √2 + 1 (bilinear interpolation of
+// cell-centre values of which neighbours differ by at most one cell width: each partial
+// derivative ≤ 1; beyond the map edge 1 more for the distance outside); 2.5 bounds it.
+constexpr double kClearanceLipschitz = 2.5;
+
 // Euclidean distance of p outside the box (0 inside or on it).
-double DistanceOutside(const AxisAlignedBox& box, const Eigen::Ref<const Eigen::VectorXd>& p) {
+template <class Point>
+double DistanceOutside(const AxisAlignedBox& box, const Point& p) {
   double squared = 0.0;
   for (Eigen::Index d = 0; d < p.size(); ++d) {
     const double out = std::max({box.min[d] - p[d], p[d] - box.max[d], 0.0});
@@ -39,8 +45,8 @@ double AxisDistanceOutside(const AxisAlignedBox& box, const Eigen::Ref<const Eig
   return out;
 }
 
-void Observe(LimitCheck* check, const Eigen::Ref<const Eigen::VectorXd>& value, double time,
-             int segment) {
+template <class Value>
+void Observe(LimitCheck* check, const Value& value, double time, int segment) {
   const double axis = value.cwiseAbs().maxCoeff();
   if (axis > check->max_axis || check->segment < 0) {
     check->max_axis = std::max(check->max_axis, axis);
@@ -67,14 +73,94 @@ void Hodograph(const Eigen::MatrixXd& points, double duration, int order, Eigen:
   *out = std::move(current);
 }
 
-// Horner on the first `count` columns of `coefficients` (row per axis) at τ, into `out`.
-inline void Horner(const Eigen::MatrixXd& coefficients, int count, double tau,
-                   Eigen::Ref<Eigen::VectorXd> out) {
-  const Eigen::Index D = coefficients.rows();
-  for (Eigen::Index d = 0; d < D; ++d) {
-    double value = 0.0;
-    for (int i = count - 1; i >= 0; --i) value = value * tau + coefficients(d, i);
-    out[d] = value;
+// The sampled checks of TrajectoryVerifier (see SampledChecks), at the spacing `spacing_s`;
+// `speed_bound` bounds ‖v(t)‖ (the velocity hull's largest norm). Dim = D, or Eigen::Dynamic.
+template <int Dim>
+void SampleTrajectory(const PolynomialTrajectory& trajectory,
+                      const TrajectoryVerificationInput& input, double spacing_s,
+                      double speed_bound, TrajectoryVerificationReport* report) {
+  using Vector = Eigen::Matrix<double, Dim, 1>;
+  using Coefficients = Eigen::Matrix<double, Dim, Eigen::Dynamic>;
+  const int D = trajectory.dimension();
+  const int h = trajectory.num_segments();
+  SampledChecks& sampled = report->sampled;
+  const double total = trajectory.total_duration();
+  const long intervals = std::max(1L, static_cast<long>(std::ceil(total / spacing_s - 1e-9)));
+  const double dt = total / static_cast<double>(intervals);
+  sampled.spacing_s = dt;
+  sampled.samples = static_cast<int>(intervals + 1);
+  const int columns = trajectory.max_degree() + 1;
+  Coefficients position(D, columns);
+  Coefficients velocity(D, columns);
+  Coefficients acceleration(D, columns);
+  Vector p(D), v(D), a(D);
+  if (report->has_field) sampled.min_clearance_point = Eigen::VectorXd::Zero(D);
+  double next_clearance_time = -INFINITY;
+  // Horner on the first `count` columns at τ.
+  auto horner = [D](const Coefficients& c, int count, double tau, Vector* out) {
+    for (int d = 0; d < D; ++d) {
+      double value = 0.0;
+      for (int i = count - 1; i >= 0; --i) value = value * tau + c(d, i);
+      (*out)[d] = value;
+    }
+  };
+  long sample = 0;
+  for (int j = 0; j < h; ++j) {
+    const Eigen::MatrixXd& coefficients = trajectory.coefficients(j);
+    const int n = trajectory.degree(j);
+    const double T = trajectory.duration(j);
+    const double t0 = trajectory.start_time(j);
+    // The last sample (t = total) belongs to the last segment; a joint to the later one.
+    const long last = j + 1 == h ? intervals
+                                 : static_cast<long>(std::ceil(trajectory.start_time(j + 1) / dt)) - 1;
+    position.leftCols(n + 1) = coefficients;
+    const int nv = std::max(n, 1);
+    const int na = std::max(n - 1, 1);
+    velocity.leftCols(nv).setZero();
+    acceleration.leftCols(na).setZero();
+    for (int i = 1; i <= n; ++i) velocity.col(i - 1) = i * coefficients.col(i) / T;
+    for (int i = 2; i <= n; ++i) {
+      acceleration.col(i - 2) = i * (i - 1) * coefficients.col(i) / (T * T);
+    }
+    for (; sample <= last; ++sample) {
+      const double t = std::min(static_cast<double>(sample) * dt, total);
+      const double tau = std::clamp((t - t0) / T, 0.0, 1.0);
+      horner(velocity, nv, tau, &v);
+      horner(acceleration, na, tau, &a);
+      Observe(&sampled.velocity, v, t, j);
+      Observe(&sampled.acceleration, a, t, j);
+      if (!report->has_boxes && !report->has_field) continue;
+      horner(position, n + 1, tau, &p);
+      if (report->has_boxes) {
+        const double own = DistanceOutside(input.boxes[j], p);
+        sampled.corridor_distance_own_m = std::max(sampled.corridor_distance_own_m, own);
+        if (own > 0.0) {
+          double nearest = own;
+          for (int b = 0; b < h && nearest > 0.0; ++b) {
+            nearest = std::min(nearest, DistanceOutside(input.boxes[b], p));
+          }
+          sampled.corridor_distance_union_m = std::max(sampled.corridor_distance_union_m, nearest);
+        }
+      }
+      if (report->has_field && t >= next_clearance_time) {
+        const double clearance = input.field->Clearance(Eigen::Vector2d(p[0], p[1]));
+        ++sampled.clearance_evaluations;
+        if (clearance < sampled.min_clearance_m) {
+          sampled.min_clearance_m = clearance;
+          sampled.min_clearance_time_s = t;
+          sampled.min_clearance_point = p;
+        }
+        // Clearance is at most kClearanceLipschitz-Lipschitz and the curve moves at most
+        // speed_bound·Δt, so no sample before this time can go below the minimum so far:
+        // skipping them leaves the sampled minimum, its time and its point unchanged.
+        const double margin = clearance - sampled.min_clearance_m;
+        if (margin > 0.0 && speed_bound > 0.0) {
+          next_clearance_time = t + margin / (kClearanceLipschitz * speed_bound);
+        } else if (margin > 0.0) {
+          next_clearance_time = INFINITY;  // a curve at rest
+        }
+      }
+    }
   }
 }
 
@@ -175,72 +261,17 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
     }
   }
 
-  // Sampled: segment-wise Horner on preallocated real-time derivative coefficients.
+  // Sampled: segment-wise Horner on preallocated real-time derivative coefficients, with
+  // fixed-size vectors for the planar case.
   if (options_.sampled) {
-    SampledChecks& sampled = report.sampled;
-    sampled.velocity.limit = v_max;
-    sampled.acceleration.limit = a_max;
-    const double total = trajectory.total_duration();
-    const long intervals =
-        std::max(1L, static_cast<long>(std::ceil(total / options_.sample_spacing_s - 1e-9)));
-    const double dt = total / static_cast<double>(intervals);
-    sampled.spacing_s = dt;
-    sampled.samples = static_cast<int>(intervals + 1);
-    const int columns = trajectory.max_degree() + 1;
-    Eigen::MatrixXd position(D, columns);
-    Eigen::MatrixXd velocity(D, columns);
-    Eigen::MatrixXd acceleration(D, columns);
-    Eigen::VectorXd p(D);
-    Eigen::VectorXd v(D);
-    Eigen::VectorXd a(D);
-    if (report.has_field) sampled.min_clearance_point = Eigen::VectorXd::Zero(D);
-    long sample = 0;
-    for (int j = 0; j < h; ++j) {
-      const Eigen::MatrixXd& coefficients = trajectory.coefficients(j);
-      const int n = trajectory.degree(j);
-      const double T = trajectory.duration(j);
-      const double t0 = trajectory.start_time(j);
-      // The last sample (t = total) belongs to the last segment; a joint to the later one.
-      const long last = j + 1 == h ? intervals
-                                   : static_cast<long>(std::ceil(trajectory.start_time(j + 1) / dt)) - 1;
-      position.leftCols(n + 1) = coefficients;
-      const int nv = std::max(n, 1);
-      const int na = std::max(n - 1, 1);
-      velocity.leftCols(nv).setZero();
-      acceleration.leftCols(na).setZero();
-      for (int i = 1; i <= n; ++i) velocity.col(i - 1) = i * coefficients.col(i) / T;
-      for (int i = 2; i <= n; ++i) {
-        acceleration.col(i - 2) = i * (i - 1) * coefficients.col(i) / (T * T);
-      }
-      for (; sample <= last; ++sample) {
-        const double t = std::min(static_cast<double>(sample) * dt, total);
-        const double tau = std::clamp((t - t0) / T, 0.0, 1.0);
-        Horner(velocity, nv, tau, v);
-        Horner(acceleration, na, tau, a);
-        Observe(&sampled.velocity, v, t, j);
-        Observe(&sampled.acceleration, a, t, j);
-        if (!report.has_boxes && !report.has_field) continue;
-        Horner(position, n + 1, tau, p);
-        if (report.has_boxes) {
-          const double own = DistanceOutside(input.boxes[j], p);
-          sampled.corridor_distance_own_m = std::max(sampled.corridor_distance_own_m, own);
-          if (own > 0.0) {
-            double nearest = own;
-            for (int b = 0; b < h && nearest > 0.0; ++b) {
-              nearest = std::min(nearest, DistanceOutside(input.boxes[b], p));
-            }
-            sampled.corridor_distance_union_m = std::max(sampled.corridor_distance_union_m, nearest);
-          }
-        }
-        if (report.has_field) {
-          const double clearance = input.field->Clearance(Eigen::Vector2d(p[0], p[1]));
-          if (clearance < sampled.min_clearance_m) {
-            sampled.min_clearance_m = clearance;
-            sampled.min_clearance_time_s = t;
-            sampled.min_clearance_point = p;
-          }
-        }
-      }
+    report.sampled.velocity.limit = v_max;
+    report.sampled.acceleration.limit = a_max;
+    if (D == 2) {
+      SampleTrajectory<2>(trajectory, input, options_.sample_spacing_s,
+                          exact.velocity.max_norm, &report);
+    } else {
+      SampleTrajectory<Eigen::Dynamic>(trajectory, input, options_.sample_spacing_s,
+                                       exact.velocity.max_norm, &report);
     }
   }
 

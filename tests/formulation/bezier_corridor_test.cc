@@ -728,6 +728,60 @@ TEST(TrajectoryVerifier, JumpsUnionDistanceAndClearance) {
   EXPECT_GE(report.sampled.min_clearance_time_s, 1.0);
 }
 
+// The sampled clearance skips field lookups where the minimum cannot change (Lipschitz bound
+// times the hull's speed bound). Checked against brute force on every sample time: the same
+// minimum, time and point, bit for bit, on random curves over a generated home that also
+// leave the map; and the Lipschitz constant itself on random point pairs.
+TEST(TrajectoryVerifier, SkippedClearanceLookupsLeaveTheMinimumExact) {
+  HomeGeneratorOptions home_options;
+  home_options.obstacle_count = 24;
+  const HomeGeneratorResult home = GenerateHome(home_options);
+  ASSERT_EQ(home.status, Status::kSuccess) << home.message;
+  const DistanceField field(home.home.map);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> coordinate(-1.0, 11.0);  // the map is 10 m × 10 m
+  for (int pair = 0; pair < 20000; ++pair) {
+    const Eigen::Vector2d a(coordinate(rng), coordinate(rng));
+    const Eigen::Vector2d b = a + 0.03 * Eigen::Vector2d(coordinate(rng), coordinate(rng));
+    ASSERT_LE(std::abs(field.Clearance(a) - field.Clearance(b)), 2.5 * (a - b).norm() + 1e-12)
+        << a.transpose() << " / " << b.transpose();
+  }
+  TrajectoryVerifier verifier;
+  int skipped_somewhere = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> durations;
+    std::vector<Eigen::MatrixXd> segments;
+    Eigen::Vector2d from(coordinate(rng), coordinate(rng));
+    for (int j = 0; j < 3; ++j) {
+      Eigen::MatrixXd points(2, 6);
+      points.col(0) = from;
+      for (int i = 1; i < 6; ++i) points.col(i) = Eigen::Vector2d(coordinate(rng), coordinate(rng));
+      from = points.col(5);
+      durations.push_back(5.0 + 10.0 * (j + trial % 3));
+      segments.push_back(BezierSegment(points, durations.back()).MonomialCoefficients());
+    }
+    const PolynomialTrajectory trajectory(durations, segments);
+    TrajectoryVerificationInput check;
+    check.field = &field;
+    const TrajectoryVerificationReport report = verifier.Verify(trajectory, check);
+    ASSERT_EQ(report.status, Status::kSuccess) << report.message;
+    const SampledChecks& sampled = report.sampled;
+    double best = INFINITY, best_time = 0.0;
+    Eigen::VectorXd best_point;
+    for (int k = 0; k < sampled.samples; ++k) {
+      const double t = std::min(k * sampled.spacing_s, trajectory.total_duration());
+      const Eigen::VectorXd p = trajectory.Evaluate(t, 0);
+      const double c = field.Clearance(Eigen::Vector2d(p[0], p[1]));
+      if (c < best) best = c, best_time = t, best_point = p;
+    }
+    EXPECT_EQ(sampled.min_clearance_m, best) << "trial " << trial;
+    EXPECT_EQ(sampled.min_clearance_time_s, best_time) << "trial " << trial;
+    EXPECT_LE((sampled.min_clearance_point - best_point).cwiseAbs().maxCoeff(), 1e-12);
+    skipped_somewhere += sampled.clearance_evaluations < sampled.samples / 2;
+  }
+  EXPECT_GT(skipped_somewhere, 10);
+}
+
 TEST(TrajectoryVerifier, RejectsMismatchedInput) {
   Eigen::MatrixXd line(2, 2);
   line << 0.0, 1.0, 0.0, 1.0;
