@@ -363,6 +363,26 @@ QpStageConfig ReadQpSection(const ConfigValue* section, ConfigSchema* schema) {
                                    "iterations without progress before giving up");
     ReadCertificateKeys(&r, &o);
     Validate(r, o);
+  } else if (config.type == "ceres") {
+    r.SetSchemaSection("qp[ceres]");
+    CeresOptions& o = config.ceres;
+    o.initial_penalty = r.Number("initial_penalty", o.initial_penalty, NumberRange::Positive(),
+                                 "", "initial augmented-Lagrangian penalty ρ");
+    o.penalty_growth = r.Number("penalty_growth", o.penalty_growth, {1.0, INFINITY, true, true},
+                                "", "ρ grows by this when the violation did not shrink enough");
+    o.max_penalty = r.Number("max_penalty", o.max_penalty, NumberRange::Positive(), "",
+                             "cap of ρ (≥ initial_penalty)");
+    o.sufficient_decrease = r.Number("sufficient_decrease", o.sufficient_decrease,
+                                     {0.0, 1.0, true, true}, "",
+                                     "required shrink factor of the violation per outer iteration");
+    o.max_outer_iterations =
+        r.Integer("max_outer_iterations", o.max_outer_iterations, 1, 100000000,
+                  "multiplier updates (also capped by qp.max_iter)");
+    o.max_inner_iterations = r.Integer("max_inner_iterations", o.max_inner_iterations, 1,
+                                       100000000, "Levenberg-Marquardt iterations per update");
+    o.proximal_weight = r.Number("proximal_weight", o.proximal_weight, NumberRange::Positive(), "",
+                                 "proximal weight when P is singular, relative to max P_jj");
+    Validate(r, o);
   }
   r.Finish();
   return config;
@@ -468,11 +488,12 @@ std::unique_ptr<QpSolver> CreateQpSolver(const QpStageConfig& config) {
     throw std::invalid_argument("unknown QP backend '" + config.type +
                                 "'; available: " + QpSolverRegistry().NameList());
   }
-  // The registry builds every backend with its default options; the three whose options the
+  // The registry builds every backend with its default options; the four whose options the
   // config sets are built here with them.
   if (config.type == "admm") return std::make_unique<AdmmSolver>(config.admm);
   if (config.type == "kkt") return std::make_unique<KktSolver>(config.kkt);
   if (config.type == "ipm") return std::make_unique<IpmSolver>(config.ipm);
+  if (config.type == "ceres") return MakeCeresSolver(config.ceres);
   return QpSolverRegistry().Create(config.type);
 }
 

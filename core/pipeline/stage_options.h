@@ -8,7 +8,7 @@
 // Sections and their type-specific keys (schema labels): search, simplify, corridor
 // (+ corridor[box_inflation]), timealloc (+ timealloc[refine]), formulation
 // (+ formulation[min_snap], formulation[bezier_corridor] and its time_scaling_retry map),
-// qp (+ qp[admm], qp[kkt], qp[ipm]; other backends run with their registry defaults), robot, map,
+// qp (+ qp[admm], qp[kkt], qp[ipm], qp[ceres]; other backends run with their registry defaults), robot, map,
 // verification, metrics.
 #pragma once
 
@@ -29,6 +29,7 @@
 #include "solvers/formulation/corridor_trajectory_optimizer.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ceres_solver.h"
 #include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/qp_solver.h"
@@ -105,6 +106,7 @@ struct QpStageConfig {
   AdmmOptions admm;      // used when type == "admm"
   KktSolverOptions kkt;  // used when type == "kkt"
   IpmOptions ipm;        // used when type == "ipm"
+  CeresOptions ceres;    // used when type == "ceres"
 };
 
 // `verification`: how the final trajectory is checked and what counts as passing.

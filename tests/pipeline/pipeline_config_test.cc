@@ -185,6 +185,19 @@ TEST(PipelineConfig, StageCombinationsThatCannotWork) {
   EXPECT_EQ(c.formulation.min_snap.degree, 5);
   EXPECT_EQ(c.formulation.continuity_order(), 4);  // 2k − 2
   EXPECT_EQ(c.qp.kkt.max_refinement_steps, 7);
+
+  // So do those of ipm and ceres, and an out-of-range one names its range.
+  std::string ipm = kBase;
+  ipm.replace(ipm.find("  type: admm\n"), 13, "  type: ipm\n  stall_iterations: 12\n");
+  EXPECT_EQ(ReadPipelineConfig(ParseConfigText(ipm, "cfg.yaml")).qp.ipm.stall_iterations, 12);
+  std::string ceres = kBase;
+  ceres.replace(ceres.find("  type: admm\n"), 13, "  type: ceres\n  max_outer_iterations: 900\n");
+  EXPECT_EQ(ReadPipelineConfig(ParseConfigText(ceres, "cfg.yaml")).qp.ceres.max_outer_iterations,
+            900);
+  ceres.replace(ceres.find("900"), 3, "0");
+  EXPECT_NE(ErrorOf([&] { ReadPipelineConfig(ParseConfigText(ceres, "cfg.yaml")); })
+                .find("max_outer_iterations"),
+            std::string::npos);
 }
 
 TEST(PipelineConfig, IncludeAndOverride) {
@@ -261,7 +274,7 @@ TEST(PipelineConfigSchema, DocumentsEveryTypeAndAcceptsEveryDocumentedKey) {
                             "corridor[box_inflation]", "timealloc", "timealloc[refine]",
                             "formulation", "formulation[bezier_corridor]",
                             "formulation[bezier_corridor].time_scaling_retry", "qp", "qp[admm]",
-                            "qp[kkt]", "verification", "metrics"}) {
+                            "qp[kkt]", "qp[ipm]", "qp[ceres]", "verification", "metrics"}) {
     EXPECT_EQ(labels.count(label), 1u) << label;
   }
   // Every registered type is listed as allowed.
