@@ -73,12 +73,46 @@ void Hodograph(const Eigen::MatrixXd& points, double duration, int order, Eigen:
   *out = std::move(current);
 }
 
-// The sampled checks of TrajectoryVerifier (see SampledChecks), at the spacing `spacing_s`;
-// `speed_bound` bounds ‖v(t)‖ (the velocity hull's largest norm). Dim = D, or Eigen::Dynamic.
+// Per segment, from the convex hull of its hodographs: bounds over the whole segment of the
+// speed, and of the per-axis maximum and the norm of acceleration and jerk.
+struct SegmentBounds {
+  double speed_norm = 0.0;
+  double acceleration_axis = 0.0, acceleration_norm = 0.0;
+  double jerk_axis = 0.0, jerk_norm = 0.0;
+};
+
+// Signed Euclidean distance of p to the box: > 0 outside (the distance), ≤ 0 inside (minus
+// the distance to the nearest face). 1-Lipschitz in p.
+template <class Point>
+double SignedDistance(const AxisAlignedBox& box, const Point& p) {
+  const double outside = DistanceOutside(box, p);
+  if (outside > 0.0) return outside;
+  double inside = INFINITY;
+  for (Eigen::Index d = 0; d < p.size(); ++d) {
+    inside = std::min({inside, p[d] - box.min[d], box.max[d] - p[d]});
+  }
+  return -inside;
+}
+
+// The earliest time after t at which a quantity now `margin` below its running maximum can
+// reach it, when it changes at most `rate` per second (+∞ for a constant one).
+double NextDue(double t, double margin, double rate) {
+  if (rate > 0.0) return t + margin / rate;
+  return INFINITY;
+}
+
+// The sampled checks of TrajectoryVerifier (see SampledChecks), at the spacing `spacing_s`.
+// Dim = D, or Eigen::Dynamic. Every extremum is that of evaluating all samples, but a sample is
+// evaluated only when one of them can change there: each quantity is Lipschitz in t with a
+// constant from `bounds` (|v_d| and ‖v‖ by the acceleration bounds, |a_d| and ‖a‖ by the jerk
+// ones, the signed box distance and the clearance (× kClearanceLipschitz) by the speed), so after
+// a sample it cannot pass its running extremum before NextDue. Bounds hold per segment, so
+// every segment starts with an evaluated sample.
 template <int Dim>
 void SampleTrajectory(const PolynomialTrajectory& trajectory,
                       const TrajectoryVerificationInput& input, double spacing_s,
-                      double speed_bound, TrajectoryVerificationReport* report) {
+                      const std::vector<SegmentBounds>& bounds,
+                      TrajectoryVerificationReport* report) {
   using Vector = Eigen::Matrix<double, Dim, 1>;
   using Coefficients = Eigen::Matrix<double, Dim, Eigen::Dynamic>;
   const int D = trajectory.dimension();
@@ -95,7 +129,7 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
   Coefficients acceleration(D, columns);
   Vector p(D), v(D), a(D);
   if (report->has_field) sampled.min_clearance_point = Eigen::VectorXd::Zero(D);
-  double next_clearance_time = -INFINITY;
+  const bool need_position = report->has_boxes || report->has_field;
   // Horner on the first `count` columns at τ.
   auto horner = [D](const Coefficients& c, int count, double tau, Vector* out) {
     for (int d = 0; d < D; ++d) {
@@ -110,6 +144,7 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
     const int n = trajectory.degree(j);
     const double T = trajectory.duration(j);
     const double t0 = trajectory.start_time(j);
+    const SegmentBounds& bound = bounds[static_cast<std::size_t>(j)];
     // The last sample (t = total) belongs to the last segment; a joint to the later one.
     const long last = j + 1 == h ? intervals
                                  : static_cast<long>(std::ceil(trajectory.start_time(j + 1) / dt)) - 1;
@@ -122,17 +157,27 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
     for (int i = 2; i <= n; ++i) {
       acceleration.col(i - 2) = i * (i - 1) * coefficients.col(i) / (T * T);
     }
+    double due = -INFINITY;  // the first sample of every segment is evaluated
     for (; sample <= last; ++sample) {
       const double t = std::min(static_cast<double>(sample) * dt, total);
+      if (t < due) continue;
+      ++sampled.evaluated_samples;
       const double tau = std::clamp((t - t0) / T, 0.0, 1.0);
       horner(velocity, nv, tau, &v);
       horner(acceleration, na, tau, &a);
       Observe(&sampled.velocity, v, t, j);
       Observe(&sampled.acceleration, a, t, j);
-      if (!report->has_boxes && !report->has_field) continue;
+      due = std::min({NextDue(t, sampled.velocity.max_axis - v.cwiseAbs().maxCoeff(),
+                              bound.acceleration_axis),
+                      NextDue(t, sampled.velocity.max_norm - v.norm(), bound.acceleration_norm),
+                      NextDue(t, sampled.acceleration.max_axis - a.cwiseAbs().maxCoeff(),
+                              bound.jerk_axis),
+                      NextDue(t, sampled.acceleration.max_norm - a.norm(), bound.jerk_norm)});
+      if (!need_position) continue;
       horner(position, n + 1, tau, &p);
       if (report->has_boxes) {
-        const double own = DistanceOutside(input.boxes[j], p);
+        const double signed_own = SignedDistance(input.boxes[j], p);
+        const double own = std::max(signed_own, 0.0);
         sampled.corridor_distance_own_m = std::max(sampled.corridor_distance_own_m, own);
         if (own > 0.0) {
           double nearest = own;
@@ -140,9 +185,13 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
             nearest = std::min(nearest, DistanceOutside(input.boxes[b], p));
           }
           sampled.corridor_distance_union_m = std::max(sampled.corridor_distance_union_m, nearest);
+          due = t;  // outside its box: the union distance is evaluated at every sample
+        } else {
+          due = std::min(due, NextDue(t, sampled.corridor_distance_own_m - signed_own,
+                                      bound.speed_norm));
         }
       }
-      if (report->has_field && t >= next_clearance_time) {
+      if (report->has_field) {
         const double clearance = input.field->Clearance(Eigen::Vector2d(p[0], p[1]));
         ++sampled.clearance_evaluations;
         if (clearance < sampled.min_clearance_m) {
@@ -150,15 +199,8 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
           sampled.min_clearance_time_s = t;
           sampled.min_clearance_point = p;
         }
-        // Clearance is at most kClearanceLipschitz-Lipschitz and the curve moves at most
-        // speed_bound·Δt, so no sample before this time can go below the minimum so far:
-        // skipping them leaves the sampled minimum, its time and its point unchanged.
-        const double margin = clearance - sampled.min_clearance_m;
-        if (margin > 0.0 && speed_bound > 0.0) {
-          next_clearance_time = t + margin / (kClearanceLipschitz * speed_bound);
-        } else if (margin > 0.0) {
-          next_clearance_time = INFINITY;  // a curve at rest
-        }
+        due = std::min(due, NextDue(t, clearance - sampled.min_clearance_m,
+                                    kClearanceLipschitz * bound.speed_norm));
       }
     }
   }
@@ -239,6 +281,8 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
   exact.acceleration.limit = a_max;
   Eigen::MatrixXd velocity_points;
   Eigen::MatrixXd acceleration_points;
+  Eigen::MatrixXd jerk_points;
+  std::vector<SegmentBounds> bounds(static_cast<std::size_t>(h));
   for (int j = 0; j < h; ++j) {
     const Eigen::MatrixXd& points = control_points[j];
     const double T = trajectory.duration(j);
@@ -259,6 +303,13 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
     for (Eigen::Index i = 0; i < acceleration_points.cols(); ++i) {
       Observe(&exact.acceleration, acceleration_points.col(i), 0.0, j);
     }
+    Hodograph(acceleration_points, T, 1, &jerk_points);
+    SegmentBounds& bound = bounds[static_cast<std::size_t>(j)];
+    bound.speed_norm = velocity_points.colwise().norm().maxCoeff();
+    bound.acceleration_axis = acceleration_points.cwiseAbs().maxCoeff();
+    bound.acceleration_norm = acceleration_points.colwise().norm().maxCoeff();
+    bound.jerk_axis = jerk_points.cwiseAbs().maxCoeff();
+    bound.jerk_norm = jerk_points.colwise().norm().maxCoeff();
   }
 
   // Sampled: segment-wise Horner on preallocated real-time derivative coefficients, with
@@ -267,11 +318,10 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
     report.sampled.velocity.limit = v_max;
     report.sampled.acceleration.limit = a_max;
     if (D == 2) {
-      SampleTrajectory<2>(trajectory, input, options_.sample_spacing_s,
-                          exact.velocity.max_norm, &report);
+      SampleTrajectory<2>(trajectory, input, options_.sample_spacing_s, bounds, &report);
     } else {
-      SampleTrajectory<Eigen::Dynamic>(trajectory, input, options_.sample_spacing_s,
-                                       exact.velocity.max_norm, &report);
+      SampleTrajectory<Eigen::Dynamic>(trajectory, input, options_.sample_spacing_s, bounds,
+                                       &report);
     }
   }
 

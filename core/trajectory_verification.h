@@ -82,14 +82,16 @@ struct SampledChecks {
                                            // of segment j (a joint sample: the later segment)
   double corridor_distance_union_m = 0.0;  // max Euclidean distance outside every box
   // min over samples of field->Clearance, metres (+∞ without a field), and the first sample
-  // attaining it. Exact over every sample, though the field is only evaluated where the
-  // minimum can change: after a sample of clearance c, the next min_so_far-undercutting
-  // sample lies at least (c − min_so_far)/(L·v̄) later (Clearance is L-Lipschitz, L ≤ 2.5;
-  // v̄ = exact.velocity.max_norm bounds the speed).
+  // attaining it.
   double min_clearance_m = std::numeric_limits<double>::infinity();
   double min_clearance_time_s = 0.0;
   Eigen::VectorXd min_clearance_point;     // where (empty without a field)
-  int clearance_evaluations = 0;           // field lookups made (≤ samples)
+  // Every figure above is the extremum over ALL `samples`, but a sample is only evaluated
+  // where some figure can change (Lipschitz bounds from the hodographs' convex hulls; see
+  // SampleTrajectory in trajectory_verification.cc): the counts of evaluated samples and of
+  // field lookups.
+  int evaluated_samples = 0;
+  int clearance_evaluations = 0;
 };
 
 struct TrajectoryVerificationReport {

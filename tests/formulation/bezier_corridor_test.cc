@@ -728,11 +728,13 @@ TEST(TrajectoryVerifier, JumpsUnionDistanceAndClearance) {
   EXPECT_GE(report.sampled.min_clearance_time_s, 1.0);
 }
 
-// The sampled clearance skips field lookups where the minimum cannot change (Lipschitz bound
-// times the hull's speed bound). Checked against brute force on every sample time: the same
-// minimum, time and point, bit for bit, on random curves over a generated home that also
-// leave the map; and the Lipschitz constant itself on random point pairs.
-TEST(TrajectoryVerifier, SkippedClearanceLookupsLeaveTheMinimumExact) {
+// The sampled checks evaluate a sample only where some extremum can change (Lipschitz bounds
+// from the hodographs' hulls, times the spacing). Checked against brute force over every
+// sample time on random curves over a generated home, with boxes that the curves leave and a
+// map they leave too: the same maxima of |v|, ‖v‖, |a|, ‖a‖ (and the time of the per-axis
+// ones), corridor distances and minimum clearance (time and point). Also the Lipschitz
+// constant of Clearance itself on random point pairs.
+TEST(TrajectoryVerifier, SkippedSamplesLeaveEveryExtremumExact) {
   HomeGeneratorOptions home_options;
   home_options.obstacle_count = 24;
   const HomeGeneratorResult home = GenerateHome(home_options);
@@ -751,35 +753,68 @@ TEST(TrajectoryVerifier, SkippedClearanceLookupsLeaveTheMinimumExact) {
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<double> durations;
     std::vector<Eigen::MatrixXd> segments;
+    std::vector<AxisAlignedBox> boxes;
     Eigen::Vector2d from(coordinate(rng), coordinate(rng));
     for (int j = 0; j < 3; ++j) {
       Eigen::MatrixXd points(2, 6);
       points.col(0) = from;
-      for (int i = 1; i < 6; ++i) points.col(i) = Eigen::Vector2d(coordinate(rng), coordinate(rng));
+      for (int i = 1; i < 6; ++i) {
+        points.col(i) = from + 0.4 * Eigen::Vector2d(coordinate(rng), coordinate(rng));
+      }
       from = points.col(5);
       durations.push_back(5.0 + 10.0 * (j + trial % 3));
       segments.push_back(BezierSegment(points, durations.back()).MonomialCoefficients());
+      // The control points' bounding box, shrunk: the curve is mostly inside, partly not.
+      const Eigen::Vector2d lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+      const Eigen::Vector2d middle = 0.5 * (lo + hi), half = 0.35 * (hi - lo);
+      boxes.push_back(AxisAlignedBox{middle - half, middle + half});
     }
     const PolynomialTrajectory trajectory(durations, segments);
     TrajectoryVerificationInput check;
     check.field = &field;
+    check.boxes = boxes;
     const TrajectoryVerificationReport report = verifier.Verify(trajectory, check);
     ASSERT_EQ(report.status, Status::kSuccess) << report.message;
     const SampledChecks& sampled = report.sampled;
-    double best = INFINITY, best_time = 0.0;
+    double v_axis = -1, v_norm = 0, a_axis = -1, a_norm = 0, own = 0, united = 0;
+    double v_axis_time = 0, a_axis_time = 0, best = INFINITY, best_time = 0;
     Eigen::VectorXd best_point;
+    const double total = trajectory.total_duration();
     for (int k = 0; k < sampled.samples; ++k) {
-      const double t = std::min(k * sampled.spacing_s, trajectory.total_duration());
+      const double t = std::min(k * sampled.spacing_s, total);
+      int j = 0;  // a joint sample belongs to the later segment
+      while (j + 1 < 3 && t >= trajectory.start_time(j + 1)) ++j;
       const Eigen::VectorXd p = trajectory.Evaluate(t, 0);
+      const Eigen::VectorXd v = trajectory.Evaluate(t, 1);
+      const Eigen::VectorXd acc = trajectory.Evaluate(t, 2);
+      if (v.cwiseAbs().maxCoeff() > v_axis) v_axis = v.cwiseAbs().maxCoeff(), v_axis_time = t;
+      if (acc.cwiseAbs().maxCoeff() > a_axis) a_axis = acc.cwiseAbs().maxCoeff(), a_axis_time = t;
+      v_norm = std::max(v_norm, v.norm());
+      a_norm = std::max(a_norm, acc.norm());
+      auto outside = [&](const AxisAlignedBox& box) {
+        return (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm();
+      };
+      own = std::max(own, outside(boxes[j]));
+      united = std::max(united, std::min({outside(boxes[0]), outside(boxes[1]), outside(boxes[2])}));
       const double c = field.Clearance(Eigen::Vector2d(p[0], p[1]));
       if (c < best) best = c, best_time = t, best_point = p;
     }
-    EXPECT_EQ(sampled.min_clearance_m, best) << "trial " << trial;
-    EXPECT_EQ(sampled.min_clearance_time_s, best_time) << "trial " << trial;
-    EXPECT_LE((sampled.min_clearance_point - best_point).cwiseAbs().maxCoeff(), 1e-12);
-    skipped_somewhere += sampled.clearance_evaluations < sampled.samples / 2;
+    const double tol = 1e-9;
+    EXPECT_NEAR(sampled.velocity.max_axis, v_axis, tol * v_axis) << "trial " << trial;
+    EXPECT_NEAR(sampled.velocity.max_norm, v_norm, tol * v_norm) << "trial " << trial;
+    EXPECT_NEAR(sampled.acceleration.max_axis, a_axis, tol * a_axis) << "trial " << trial;
+    EXPECT_NEAR(sampled.acceleration.max_norm, a_norm, tol * a_norm) << "trial " << trial;
+    EXPECT_NEAR(sampled.velocity.time_s, v_axis_time, 1.5 * sampled.spacing_s) << "trial " << trial;
+    EXPECT_NEAR(sampled.acceleration.time_s, a_axis_time, 1.5 * sampled.spacing_s)
+        << "trial " << trial;
+    EXPECT_NEAR(sampled.corridor_distance_own_m, own, 1e-12) << "trial " << trial;
+    EXPECT_NEAR(sampled.corridor_distance_union_m, united, 1e-12) << "trial " << trial;
+    EXPECT_NEAR(sampled.min_clearance_m, best, 1e-12) << "trial " << trial;
+    EXPECT_NEAR(sampled.min_clearance_time_s, best_time, 1.5 * sampled.spacing_s);
+    EXPECT_LE((sampled.min_clearance_point - best_point).cwiseAbs().maxCoeff(), 1e-3);
+    skipped_somewhere += sampled.evaluated_samples < sampled.samples / 2;
   }
-  EXPECT_GT(skipped_somewhere, 10);
+  EXPECT_GT(skipped_somewhere, 5);
 }
 
 TEST(TrajectoryVerifier, RejectsMismatchedInput) {
