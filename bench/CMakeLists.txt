@@ -62,8 +62,15 @@ add_library(trajlab_runner STATIC
   runner/progress.cc
   runner/statistics.cc
   runner/report.cc
+  runner/run_filter.cc
   runner/sweep_runner.cc
 )
+# GCC 12 reports -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function state of the
+# NFA) when compiling with the sanitizer flags: a false positive, silenced for this file only.
+if(TRAJLAB_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(runner/run_filter.cc PROPERTIES
+                              COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 target_link_libraries(trajlab_runner PUBLIC trajlab_pipeline nlohmann_json::nlohmann_json
                       Threads::Threads)
 target_sources(trajlab_commands PRIVATE commands/bench_command.cc commands/report_command.cc)

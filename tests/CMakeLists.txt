@@ -63,7 +63,7 @@ target_compile_definitions(pipeline_test PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_S
 target_link_libraries(pipeline_test PRIVATE trajlab_pipeline trajlab_commands)
 
 # Suites, the sweep runner and the report: `trajlab bench` / `trajlab report` (issue 7).
-trajlab_add_test(bench_runner_test bench/suite_test.cc bench/sweep_test.cc)
+trajlab_add_test(bench_runner_test bench/suite_test.cc bench/sweep_test.cc bench/run_filter_test.cc)
 target_compile_definitions(bench_runner_test PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_runner_test PRIVATE trajlab_runner trajlab_commands)
 

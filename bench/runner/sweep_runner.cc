@@ -4,12 +4,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <regex>
 #include <tuple>
 #include <vector>
 
 #include "bench/runner/progress.h"
 #include "bench/runner/query_sampler.h"
+#include "bench/runner/run_filter.h"
 #include "bench/runner/run_row.h"
 #include "bench/runner/runs_file.h"
 #include "bench/runner/thread_pool.h"
@@ -63,12 +63,8 @@ SweepResult RunSweep(const Suite& suite, const SweepOptions& options, std::ostre
   SweepResult result;
   std::string why;
   if (!options.IsValid(&why)) return Failure(result, why);
-  std::regex filter;
-  try {
-    if (!options.filter.empty()) filter = std::regex(options.filter, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    return Failure(result, "--filter '" + options.filter + "' is not a valid regex: " + e.what());
-  }
+  RunFilter filter;
+  if (!filter.Compile(options.filter, &why)) return Failure(result, why);
 
   // ---- output file
   std::error_code ec;
@@ -116,7 +112,7 @@ SweepResult RunSweep(const Suite& suite, const SweepOptions& options, std::ostre
             ++result.already_recorded;
             continue;
           }
-          if (!options.filter.empty() && !std::regex_search(id, filter)) {
+          if (!filter.Accepts(id)) {
             ++result.filtered_out;
             continue;
           }
