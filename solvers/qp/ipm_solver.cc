@@ -54,6 +54,9 @@ double InfNorm(const VectorXd& v) { return v.size() > 0 ? v.cwiseAbs().maxCoeff(
 // Refinement stops once the residual of the unregularised system is this small relative to
 // its right-hand side.
 constexpr double kRefinementTolerance = 1e-13;
+// An iterate whose merit max(r_p, r_d, complementarity) exceeds the best one by this factor
+// means the end game broke down; an acceptable earlier point is then returned.
+constexpr double kBreakdownGrowth = 10.0;
 
 // One Solve() call: the scaled kept rows, the fixed-pattern KKT system and the iterates.
 class IpmRun {
@@ -115,6 +118,10 @@ class IpmRun {
   // Direction and work buffers.
   VectorXd dx_, dy_, ds_lo_, ds_hi_, dz_lo_, dz_hi_, rhs_, rhs_copy_, work_, adx_, c_lo_, c_hi_,
       row_work_;
+  // The last iterate that passed the residual test with complementarity within the residual
+  // tolerance (but not yet gap_factor times it).
+  VectorXd acceptable_x_, acceptable_y_;
+  bool have_acceptable_ = false;
   int iterations_ = 0;
 };
 
@@ -268,7 +275,8 @@ bool IpmRun::Setup(std::string* error) {
 bool IpmRun::Factorize(std::string* error) {
   // First with the exact D = 1/W. A zero pivot (rows dependent at an almost active set,
   // typical of infeasible problems) is retried with D kept ≥ δ_y, then with 100× both
-  // regularisations; the refinement always works against the exact D.
+  // regularisations, then relative to the block's diagonal; the refinement always works
+  // against the exact D.
   for (int t = 0; t < k_; ++t) {
     if (equality_[t]) {
       d_true_[t] = 0.0;
@@ -285,8 +293,12 @@ bool IpmRun::Factorize(std::string* error) {
   for (int attempt = 0;; ++attempt) {
     double* values = kkt_.valuePtr();
     std::copy(base_values_.begin(), base_values_.end(), values);
-    for (int j = 0; j < n_; ++j) values[diagonal_[j]] += regularization_x;
     for (const FoldedEntry& e : folded_entries_) values[e.position] += weight_[e.row] * e.coefficient;
+    double largest = 0.0;  // of the (1,1) block's diagonal
+    for (int j = 0; j < n_; ++j) {
+      largest = std::max(largest, std::abs(values[diagonal_[j]]));
+      values[diagonal_[j]] += regularization_x;
+    }
     for (int t = 0; t < k_; ++t) {
       const int index = kkt_index_[t];
       if (index < 0) continue;
@@ -294,9 +306,18 @@ bool IpmRun::Factorize(std::string* error) {
       values[diagonal_[index]] = -std::max(d, floor_y);
     }
     if (ldl_.Factorize(values, error)) return true;
-    if (attempt == 2) return false;
-    if (attempt == 1) regularization_x *= 100.0;
-    floor_y = attempt == 0 ? options_.dual_regularization : 100.0 * floor_y;
+    if (attempt == 3) return false;
+    if (attempt == 0) {
+      floor_y = options_.dual_regularization;
+    } else if (attempt == 1) {
+      regularization_x *= 100.0;
+      floor_y *= 100.0;
+    } else {
+      // Diverging multipliers (an infeasible problem) make W huge: regularise relative to the
+      // block's own magnitude, which an absolute δ no longer reaches in double precision.
+      regularization_x = std::max(regularization_x, 1e-10 * largest);
+      floor_y = std::max(floor_y, 1e-10);
+    }
   }
 }
 
@@ -478,12 +499,18 @@ QpSolution IpmRun::Run() {
     // Termination on the gap, then on trajlab's own residuals of the unscaled problem (only
     // evaluated once the gap is small: it allocates).
     const double magnitude = std::max(std::abs(x_.dot(px_)), std::abs(problem_.q.dot(x_)));
-    const double gap_tolerance =
-        options_.gap_factor * (settings_.eps_abs + settings_.eps_rel * magnitude);
-    if (complementarity <= gap_tolerance) {
+    const double residual_tolerance = settings_.eps_abs + settings_.eps_rel * magnitude;
+    if (complementarity <= residual_tolerance) {
       FullMultipliers(y_, &y_full);
       if (ResidualsWithinTolerance(problem_, x_, y_full, settings_)) {
-        return Finish(Status::kSuccess, "");
+        if (complementarity <= options_.gap_factor * residual_tolerance) {
+          return Finish(Status::kSuccess, "");
+        }
+        // Acceptable but not yet strict: kept in case the end game breaks down (near μ = 0
+        // the Newton systems of degenerate problems, LPs above all, lose their accuracy).
+        acceptable_x_ = x_;
+        acceptable_y_ = y_;
+        have_acceptable_ = true;
       }
     }
     if (PrimalInfeasible(y0_norm)) {
@@ -497,9 +524,18 @@ QpSolution IpmRun::Run() {
       return Finish(Status::kUnbounded, os.str());
     }
     const double merit = std::max({primal, InfNorm(r_d_), complementarity});
+    if (have_acceptable_ && merit > kBreakdownGrowth * best_merit) {
+      x_ = acceptable_x_;
+      y_ = acceptable_y_;
+      return Finish(Status::kSuccess, "");
+    }
     if (merit < 0.99 * best_merit) {
       best_merit = merit;
       stalled = 0;
+    } else if (have_acceptable_) {
+      x_ = acceptable_x_;  // no more progress: the acceptable point is the answer
+      y_ = acceptable_y_;
+      return Finish(Status::kSuccess, "");
     } else if (++stalled >= options_.stall_iterations) {
       std::ostringstream os;
       os << "ipm: no progress for " << stalled << " iterations (r_p = " << primal
@@ -508,6 +544,11 @@ QpSolution IpmRun::Run() {
       return Finish(Status::kSolverError, os.str());
     }
     if (iter >= settings_.max_iter) {
+      if (have_acceptable_) {
+        x_ = acceptable_x_;
+        y_ = acceptable_y_;
+        return Finish(Status::kSuccess, "");
+      }
       std::ostringstream os;
       os << "ipm: iteration limit of " << settings_.max_iter << " reached (r_p = " << primal
          << ", complementarity = " << complementarity << ", scaled)";

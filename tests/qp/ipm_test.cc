@@ -4,6 +4,7 @@
 // primal-feasible x and sign-correct y with zero gap is optimal whatever solver found it),
 // an infeasible corridor QP, rows without coefficients and the options contract.
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,93 @@ TEST(IpmTest, TrajectoryQpsEndAtACertifiedOptimum) {
     }
   }
   EXPECT_EQ(trajectory_problems, 9);
+}
+
+// LPs (P = 0) with a closed-form optimum: min cᵀx over a box, plus general rows that are slack
+// at the optimum, x*_j = lo_j where c_j > 0 and hi_j where c_j < 0. Near μ = 0 the Newton
+// systems of such degenerate problems lose accuracy; the end game must still return an optimum
+// (it keeps the last acceptable iterate) rather than stall.
+TEST(IpmTest, LinearProgramsWithClosedFormOptimum) {
+  std::mt19937 rng(26);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.1, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = 2 + trial % 39;
+    const int m = 1 + trial % 17;
+    Eigen::VectorXd c(n), lo(n), hi(n), x_star(n);
+    for (int j = 0; j < n; ++j) {
+      c[j] = normal(rng);
+      if (std::abs(c[j]) < 0.05) c[j] = 0.5;
+      lo[j] = normal(rng) - uniform(rng);
+      hi[j] = lo[j] + 2.0 * uniform(rng);
+      x_star[j] = c[j] > 0.0 ? lo[j] : hi[j];
+    }
+    Eigen::MatrixXd A(m + n, n);
+    Eigen::VectorXd l(m + n), u(m + n);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) A(i, j) = normal(rng);
+      const double at_star = A.row(i).dot(x_star);
+      l[i] = -INFINITY;
+      u[i] = at_star + uniform(rng);  // slack at the optimum
+    }
+    A.bottomRows(n) = Eigen::MatrixXd::Identity(n, n);
+    l.tail(n) = lo;
+    u.tail(n) = hi;
+    const QpProblem lp = testing_util::DenseQp(Eigen::MatrixXd::Zero(n, n), c, A, l, u);
+    const QpSolution s = IpmSolver().Solve(lp, Tolerance(1e-7));
+    ASSERT_EQ(s.status, Status::kSuccess) << "trial " << trial << ": " << s.message;
+    EXPECT_LE((s.x - x_star).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + x_star.cwiseAbs().maxCoeff()))
+        << "trial " << trial;
+    EXPECT_NEAR(s.objective, c.dot(x_star), 1e-6 * (1.0 + std::abs(c.dot(x_star))))
+        << "trial " << trial;
+  }
+}
+
+// Random sparse LPs with rows of every kind (equality, one-sided, two-sided, free) around a
+// feasible point x0 (so always feasible) and every variable boxed around x0: optimal by weak duality (trajlab's r_p, r_d and gap
+// near 0). On such problems an earlier version stalled ("no progress") after the Newton
+// systems lost their accuracy near μ = 0.
+TEST(IpmTest, DegenerateLinearProgramsEndAtACertifiedOptimum) {
+  std::mt19937 rng(12345);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int trial = 0; trial < 80; ++trial) {
+    const int n = 2 + static_cast<int>(rng() % 40);
+    const int m = 1 + static_cast<int>(rng() % 60);
+    Eigen::MatrixXd A(m, n);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) A(i, j) = uniform(rng) < 0.3 ? normal(rng) : 0.0;
+    }
+    const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    const Eigen::VectorXd ax = A * x0;
+    Eigen::VectorXd l(m + n), u(m + n);
+    for (int i = 0; i < m; ++i) {
+      const double r = uniform(rng);
+      if (r < 0.15) {
+        l[i] = u[i] = ax[i];
+      } else if (r < 0.4) {
+        l[i] = ax[i] - uniform(rng), u[i] = INFINITY;
+      } else if (r < 0.65) {
+        l[i] = -INFINITY, u[i] = ax[i] + uniform(rng);
+      } else if (r < 0.95) {
+        l[i] = ax[i] - uniform(rng), u[i] = ax[i] + uniform(rng);
+      } else {
+        l[i] = -INFINITY, u[i] = INFINITY;
+      }
+    }
+    Eigen::MatrixXd rows(m + n, n);
+    rows << A, Eigen::MatrixXd::Identity(n, n);
+    l.tail(n) = x0.array() - 5.0;
+    u.tail(n) = x0.array() + 5.0;
+    const Eigen::VectorXd c = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    const QpProblem lp = testing_util::DenseQp(Eigen::MatrixXd::Zero(n, n), c, rows, l, u);
+    const QpSolution s = IpmSolver().Solve(lp, Tolerance(1e-7));
+    ASSERT_EQ(s.status, Status::kSuccess) << "trial " << trial << ": " << s.message;
+    const double magnitude = 1.0 + std::abs(s.objective);
+    EXPECT_LE(s.residuals.primal, 1e-6) << "trial " << trial;
+    EXPECT_LE(s.residuals.dual, 1e-6 * magnitude) << "trial " << trial;
+    EXPECT_LE(s.residuals.gap, 1e-6 * magnitude) << "trial " << trial;
+  }
 }
 
 // The L-shaped corridor of the formulation tests with times no robot can meet (3 m and
