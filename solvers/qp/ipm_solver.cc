@@ -77,8 +77,8 @@ class IpmRun {
   // Largest α ≤ 1 keeping s + α ds and λ + α dλ nonnegative.
   double MaxStep() const;
   void FullMultipliers(const VectorXd& y_rows, VectorXd* y) const;
-  bool PrimalInfeasible(double y0_norm);
-  bool DualInfeasible(double x0_norm);
+  bool PrimalInfeasible();
+  bool DualInfeasible();
   QpSolution Finish(Status status, const std::string& message);
 
   const QpProblem& problem_;
@@ -91,7 +91,7 @@ class IpmRun {
   std::vector<int> rows_;         // kept row t -> row of A
   VectorXd scale_;                // E: row t of A is scaled by scale_[t]
   SparseMatrix a_;                // E·A restricted to the kept rows (k × n)
-  SparseMatrix at_;               // its transpose
+  SparseMatrix at_;               // its transpose (column t = row t), compressed
   VectorXd lo_, hi_;              // scaled bounds (±inf kept)
   std::vector<char> has_lo_, has_hi_, equality_;
   int sides_ = 0;                 // finite inequality sides (complementarity pairs)
@@ -187,18 +187,18 @@ bool IpmRun::Setup(std::string* error) {
   a_.resize(k_, n_);
   a_.setFromTriplets(entries.begin(), entries.end());
   at_ = a_.transpose();
+  at_.makeCompressed();  // column t = row t of A, read through outerIndexPtr below
 
   // Which inequality rows fold into the (1,1) block (no fill: their columns pairwise in P).
   const SparseMatrix& P = problem_.P;
-  const SparseMatrix a_rows = SparseMatrix(a_.transpose());  // column t = row t of A
   kkt_index_.assign(k_, -1);
   int kept = 0;
   for (int t = 0; t < k_; ++t) {
-    const int begin = a_rows.outerIndexPtr()[t];
-    const int count = a_rows.outerIndexPtr()[t + 1] - begin;
+    const int begin = at_.outerIndexPtr()[t];
+    const int count = at_.outerIndexPtr()[t + 1] - begin;
     const bool fold = !equality_[t] &&
                       RowFoldsWithoutFill(P.outerIndexPtr(), P.innerIndexPtr(),
-                                          a_rows.innerIndexPtr() + begin, count);
+                                          at_.innerIndexPtr() + begin, count);
     if (!fold) kkt_index_[t] = n_ + kept++;
   }
   // Upper triangle of the KKT matrix: P's upper entries, every diagonal, and column
@@ -235,14 +235,14 @@ bool IpmRun::Setup(std::string* error) {
   folded_entries_.clear();
   for (int t = 0; t < k_; ++t) {
     if (kkt_index_[t] >= 0) continue;
-    const int begin = a_rows.outerIndexPtr()[t];
-    const int end = a_rows.outerIndexPtr()[t + 1];
+    const int begin = at_.outerIndexPtr()[t];
+    const int end = at_.outerIndexPtr()[t + 1];
     for (int p = begin; p < end; ++p) {
       for (int r = p; r < end; ++r) {
-        const int a = a_rows.innerIndexPtr()[p];
-        const int b = a_rows.innerIndexPtr()[r];
+        const int a = at_.innerIndexPtr()[p];
+        const int b = at_.innerIndexPtr()[r];
         folded_entries_.push_back({position(std::min(a, b), std::max(a, b)), t,
-                                   a_rows.valuePtr()[p] * a_rows.valuePtr()[r]});
+                                   at_.valuePtr()[p] * at_.valuePtr()[r]});
       }
     }
   }
@@ -408,8 +408,9 @@ void IpmRun::FullMultipliers(const VectorXd& y_rows, VectorXd* y) const {
 
 // Farkas: δy with ‖Aᵀδy‖∞ ≤ ε‖δy‖∞ and uᵀδy⁺ + lᵀδy⁻ ≤ −ε‖δy‖∞ (no side of a missing bound),
 // tested on y itself and on the last step's dy once ‖y‖ has grown by infeasibility_growth.
-bool IpmRun::PrimalInfeasible(double y0_norm) {
-  if (!(InfNorm(y_) > options_.infeasibility_growth * std::max(1.0, y0_norm))) return false;
+bool IpmRun::PrimalInfeasible() {
+  // The start has unit multipliers (‖y‖∞ ≤ 1), so growth is measured against 1.
+  if (!(InfNorm(y_) > options_.infeasibility_growth)) return false;
   auto certifies = [this](const VectorXd& direction) {
     const double norm = InfNorm(direction);
     if (!(norm > 0.0)) return false;
@@ -432,9 +433,9 @@ bool IpmRun::PrimalInfeasible(double y0_norm) {
 }
 
 // Recession direction δx = x/‖x‖: ‖Pδx‖∞ ≤ ε, qᵀδx ≤ −ε, Aδx within the rows' recession cones.
-bool IpmRun::DualInfeasible(double x0_norm) {
+bool IpmRun::DualInfeasible() {
   const double norm = InfNorm(x_);
-  if (!(norm > options_.infeasibility_growth * std::max(1.0, x0_norm))) return false;
+  if (!(norm > options_.infeasibility_growth)) return false;  // the start is x = 0
   const double eps = options_.eps_dual_inf;
   const VectorXd dx = x_ / norm;
   if (!(problem_.q.dot(dx) <= -eps)) return false;
@@ -465,8 +466,6 @@ QpSolution IpmRun::Run() {
     }
     return Finish(Status::kSolverError, "ipm setup: " + error);
   }
-  const double y0_norm = InfNorm(y_);
-  const double x0_norm = 1.0;
   double best_merit = INFINITY;
   int stalled = 0;
   VectorXd y_full;
@@ -513,12 +512,12 @@ QpSolution IpmRun::Run() {
         have_acceptable_ = true;
       }
     }
-    if (PrimalInfeasible(y0_norm)) {
+    if (PrimalInfeasible()) {
       std::ostringstream os;
       os << "ipm: primal infeasibility certificate at iteration " << iter;
       return Finish(Status::kInfeasible, os.str());
     }
-    if (DualInfeasible(x0_norm)) {
+    if (DualInfeasible()) {
       std::ostringstream os;
       os << "ipm: dual infeasibility certificate (unbounded below) at iteration " << iter;
       return Finish(Status::kUnbounded, os.str());
