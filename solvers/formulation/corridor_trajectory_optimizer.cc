@@ -60,31 +60,25 @@ bool IsPrimalFailure(const QpProblem& problem, const QpSolution& qp, const QpSet
   return !ResidualsWithinTolerance(problem, qp.x, y, settings, /*check_dual=*/false);
 }
 
-// Segments whose inequality rows carry at least `threshold` of the infeasibility evidence:
-// the certificate's |y| relative to its largest entry, or, without duals, the violation at x
-// relative to the largest one. Empty when there is no evidence.
-std::vector<bool> ImplicatedSegments(const std::vector<RowLabel>& labels, int segments,
+// Segments whose inequality rows carry at least `threshold` of the infeasibility evidence, as
+// TightestConstraints ranks it: the certificate's |y| relative to its largest entry, or, without
+// duals, the violation at x relative to the largest one. Empty when there is no evidence.
+std::vector<bool> ImplicatedSegments(const BezierCorridorFormulation& formulation, int segments,
                                      const QpProblem& problem, const QpSolution& qp,
                                      double threshold) {
-  const int m = problem.num_constraints();
-  Eigen::VectorXd evidence = Eigen::VectorXd::Zero(m);
-  if (qp.y.size() == m && qp.y.allFinite()) {
-    evidence = qp.y.cwiseAbs();
-  } else if (qp.x.size() == problem.num_variables() && qp.x.allFinite()) {
-    const Eigen::VectorXd ax = problem.A * qp.x;
-    evidence = (ax - problem.u).cwiseMax(problem.l - ax).cwiseMax(0.0);
-  }
-  double largest = 0.0;
-  for (int i = 0; i < m && i < static_cast<int>(labels.size()); ++i) {
-    if (!labels[i].is_equality()) largest = std::max(largest, evidence[i]);
-  }
+  const std::vector<TightConstraint> tight =
+      formulation.TightestConstraints(problem, qp, problem.num_constraints());
   std::vector<bool> implicated;
-  if (!(largest > 0.0)) return implicated;
+  if (tight.empty()) return implicated;
+  const bool by_dual = tight.front().weight > 0.0;  // sorted: the first is the largest
+  const double largest = by_dual ? 1.0 : tight.front().violation;
   implicated.assign(static_cast<std::size_t>(segments), false);
-  for (int i = 0; i < m && i < static_cast<int>(labels.size()); ++i) {
-    const RowLabel& label = labels[i];
-    if (label.is_equality() || label.segment < 0 || label.segment >= segments) continue;
-    if (evidence[i] >= threshold * largest) implicated[static_cast<std::size_t>(label.segment)] = true;
+  for (const TightConstraint& t : tight) {
+    const double share = by_dual ? t.weight : t.violation / largest;
+    if (share < threshold) break;
+    if (t.label.segment >= 0 && t.label.segment < segments) {
+      implicated[static_cast<std::size_t>(t.label.segment)] = true;
+    }
   }
   return implicated;
 }
@@ -149,8 +143,8 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
     if (attempt > 0) {
       std::vector<bool> scope;
       if (retry.scope == TimeScalingRetry::Scope::kImplicated) {
-        scope = ImplicatedSegments(formulation.row_labels(), input.num_segments(), problem,
-                                   result.qp, retry.implicated_threshold);
+        scope = ImplicatedSegments(formulation, input.num_segments(), problem, result.qp,
+                                   retry.implicated_threshold);
       }
       for (Eigen::Index j = 0; j < input.durations.size(); ++j) {
         if (scope.empty() || scope[static_cast<std::size_t>(j)]) {
