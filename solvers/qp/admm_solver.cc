@@ -255,6 +255,12 @@ class AdmmRun {
   void Unscale(const VectorXd& xs, const VectorXd& ys, VectorXd* x, VectorXd* y) const;
   bool Polish(QpSolution* solution, std::string* outcome);
   bool RestoreEqualities(QpSolution* solution, std::string* report);
+  // polish_refine_iter + 1 steps of iterative refinement of t against the unregularised
+  // K = [P̄ + proximal·I, Ā_Sᵀ; Ā_S, 0] (S = `rows`) with right-hand side (g_x, targets), each
+  // solved with the regularised factorisation `ldl`.
+  void RefineKktSolution(const std::vector<int>& rows, const VectorXd& g_x,
+                         const double* targets, double proximal, QuasiDefiniteLdl* ldl,
+                         VectorXd* t) const;
   bool PolishSolve(const std::vector<int>& active, const std::vector<int>& state, VectorXd* xs,
                    VectorXd* ys, std::string* error);
   QpSolution Finish(Status status, const std::string& message);
@@ -825,6 +831,20 @@ bool AdmmRun::Polish(QpSolution* solution, std::string* outcome) {
 // need it: on the corridor QP the optimum lies on a nearly flat face (snap cost), the
 // equality QP of any guessed active set is far away, and without it continuity would hold
 // only to the ADMM tolerance.
+void AdmmRun::RefineKktSolution(const std::vector<int>& rows, const VectorXd& g_x,
+                                const double* targets, double proximal, QuasiDefiniteLdl* ldl,
+                                VectorXd* t) const {
+  VectorXd residual(t->size());
+  VectorXd px(n_);
+  for (int step = 0; step <= options_.polish_refine_iter; ++step) {
+    MultiplySymmetricUpper(p_, t->data(), px.data());
+    residual.head(n_) = g_x - px - proximal * t->head(n_);
+    SubtractConstraintTerms(a_rows_, rows, n_, *t, targets, &residual);
+    ldl->Solve(residual.data());
+    *t += residual;
+  }
+}
+
 bool AdmmRun::RestoreEqualities(QpSolution* solution, std::string* report) {
   std::vector<int> rows;
   for (int i = 0; i < m_; ++i) {
@@ -863,15 +883,7 @@ bool AdmmRun::RestoreEqualities(QpSolution* solution, std::string* report) {
   VectorXd t = VectorXd::Zero(n_ + k);
   t.head(n_) = anchor;
   for (int s = 0; s < k; ++s) t[n_ + s] = y_[rows[s]];
-  VectorXd residual(n_ + k);
-  VectorXd px(n_);
-  for (int step = 0; step <= options_.polish_refine_iter; ++step) {
-    MultiplySymmetricUpper(p_, t.data(), px.data());
-    residual.head(n_) = g_x - px - t.head(n_);
-    SubtractConstraintTerms(a_rows_, rows, n_, t, targets.data(), &residual);
-    ldl.Solve(residual.data());
-    t += residual;
-  }
+  RefineKktSolution(rows, g_x, targets.data(), /*proximal=*/1.0, &ldl, &t);
   VectorXd ys = y_other;
   for (int s = 0; s < k; ++s) ys[rows[s]] = t[n_ + s];
   VectorXd x, y;
@@ -914,15 +926,7 @@ bool AdmmRun::PolishSolve(const std::vector<int>& active, const std::vector<int>
   VectorXd t(n_ + k);
   t.head(n_) = x_;
   for (int s = 0; s < k; ++s) t[n_ + s] = y_[active[s]];
-  VectorXd residual(n_ + k);
-  VectorXd px(n_);
-  for (int step = 0; step <= options_.polish_refine_iter; ++step) {
-    MultiplySymmetricUpper(p_, t.data(), px.data());
-    for (int j = 0; j < n_; ++j) residual[j] = g[j] - px[j];
-    SubtractConstraintTerms(a_rows_, active, n_, t, g.data() + n_, &residual);
-    ldl.Solve(residual.data());
-    t += residual;
-  }
+  RefineKktSolution(active, g.head(n_), g.data() + n_, /*proximal=*/0.0, &ldl, &t);
   *xs = t.head(n_);
   ys->setZero(m_);
   for (int s = 0; s < k; ++s) (*ys)[active[s]] = t[n_ + s];
