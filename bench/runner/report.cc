@@ -74,10 +74,12 @@ std::string CsvCell(const std::string& text) {
   return out + "\"";
 }
 
+// Round-trip precision: the CSV is data for further analysis, and a median of two samples
+// printed with 9 digits was off by up to 5e-9 relative from the value it summarises.
 std::string CsvNumber(double value) {
   if (std::isnan(value)) return "";
   char text[64];
-  std::snprintf(text, sizeof(text), "%.9g", value);
+  std::snprintf(text, sizeof(text), "%.17g", value);
   return text;
 }
 
