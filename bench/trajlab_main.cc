@@ -159,6 +159,8 @@ void AddPlanCommands(CLI::App& app, int* exit_code) {
                   "Write trajectory.json/.csv, path.json, corridor.json, metrics.json here");
   cmd->add_option("--csv-spacing", plan.csv_spacing, "Seconds between trajectory.csv rows")
       ->capture_default_str();
+  cmd->add_option("--export-qp", plan.export_qp,
+                  "Write the final bezier_corridor QP as JSON (docs/qp_format.md)");
   cmd->callback([exit_code] { *exit_code = trajlab::RunPlanCommand(plan, std::cout, std::cerr); });
 
   static trajlab::ConfigSchemaArgs schema;

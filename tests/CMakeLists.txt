@@ -72,3 +72,13 @@ target_link_libraries(bench_runner_test PRIVATE trajlab_runner trajlab_commands)
 trajlab_add_test(reproduce_test bench/reproduce_test.cc)
 target_compile_definitions(reproduce_test PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(reproduce_test PRIVATE trajlab_reproduce trajlab_commands)
+
+# bench/tools/qp_conditioning.py (Debian's numpy, /usr/bin/python3) on a QP whose reduced
+# Hessians are known in closed form: diag(1, 100) on the equality rows' null space (condition
+# 100), and 100 alone once the active row x₀ ≤ 0.5 joins them (condition 1).
+add_test(NAME qp_conditioning_tool
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/tools/qp_conditioning.py
+                 ${TRAJLAB_TEST_DATA_DIR}/qp/conditioning_closed_form.json
+                 --trajlab $<TARGET_FILE:trajlab> --admm-iterations 200)
+set_tests_properties(qp_conditioning_tool PROPERTIES PASS_REGULAR_EXPRESSION
+  "1 inequality rows active at the optimum.*in \\[1\\.000e\\+00, 1\\.000e\\+02\\], condition 1\\.000e\\+02.*in \\[1\\.000e\\+02, 1\\.000e\\+02\\], condition 1\\.000e\\+00.*\\| success \\| 1 of 1 \\| 0 \\| 0 \\|")

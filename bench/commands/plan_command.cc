@@ -15,6 +15,7 @@
 #include "core/map_io/load_map.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/plan_json.h"
+#include "solvers/qp/qp_json.h"
 
 namespace trajlab {
 namespace {
@@ -178,6 +179,23 @@ int RunPlanCommand(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   PrintReport(args, config, prepared, result, out);
   if (!args.out_dir.empty() && !WriteOutputs(args, config, prepared, result, out, err)) {
     return kExitBadInput;
+  }
+  if (!args.export_qp.empty()) {
+    QpProblem problem;
+    if (!pipeline.BuildFinalQp(result, &problem, &error)) {
+      err << "plan: --export-qp: nothing written: " << error << "\n";
+      // Asking for the QP of a formulation that has none is bad input; a plan that failed
+      // before its QP is reported as that failure below.
+      if (config.formulation.type != FormulationType::kBezierCorridor) return kExitBadInput;
+    } else {
+      problem.name = "plan " + config.name + " " + args.map + " " + args.start + " -> " + args.goal;
+      if (!WriteQpProblemJson(problem, args.export_qp, &error)) {
+        err << "plan: --export-qp: " << error << "\n";
+        return kExitBadInput;
+      }
+      out << "wrote " << args.export_qp << " (n = " << problem.num_variables()
+          << ", m = " << problem.num_constraints() << ")\n";
+    }
   }
   if (result.status == Status::kSuccess) return kExitSuccess;
   err << "plan: stage '" << result.failed_stage << "' failed (" << ToString(result.status)

@@ -210,6 +210,26 @@ PreparedMap Pipeline::Prepare(const GridMap& map) const {
   return prepared;
 }
 
+bool Pipeline::BuildFinalQp(const PlanResult& result, QpProblem* problem,
+                            std::string* error) const {
+  const PipelineConfig& c = config_;
+  if (c.formulation.type != FormulationType::kBezierCorridor) {
+    *error = "only the bezier_corridor formulation solves one QP per plan (config '" + c.name +
+             "' uses another formulation)";
+    return false;
+  }
+  if (!result.has_corridor || result.qp.solution.backend.empty() || result.durations.empty()) {
+    *error = "the plan has no QP solve (it failed at stage '" + result.failed_stage + "')";
+    return false;
+  }
+  // The optimizer's last attempt: its durations are result.durations (after any retries).
+  const BezierCorridorInput input =
+      MakeBezierCorridorInput(result.corridor.corridor, result.start, result.goal,
+                              result.durations, c.robot.limits, c.formulation.bezier.formulation);
+  BezierCorridorFormulation formulation;
+  return formulation.Build(input, problem, error) == Status::kSuccess;
+}
+
 PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& start,
                           const Eigen::Vector2d& goal, PlanWorkspace* workspace) const {
   const Stopwatch total;

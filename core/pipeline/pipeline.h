@@ -212,6 +212,13 @@ class Pipeline {
   PlanResult Plan(const PreparedMap& prepared, const Eigen::Vector2d& start,
                   const Eigen::Vector2d& goal, PlanWorkspace* workspace = nullptr) const;
 
+  // The QP of the plan's final solve, rebuilt from `result` (its corridor, start, goal and
+  // final durations) with this configuration's limits and formulation options: the same
+  // problem the backend was given, so it can be exported (solvers/qp/qp_json.h) and studied
+  // or solved elsewhere. False with a message when `result` has no final bezier_corridor
+  // solve (another formulation, or a stage before the QP failed).
+  bool BuildFinalQp(const PlanResult& result, QpProblem* problem, std::string* error) const;
+
  private:
   PipelineConfig config_;
   std::uint64_t id_;  // identifies this configuration to a PlanWorkspace (copies share it)

@@ -226,8 +226,12 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
   if (result.qp.x.size() == problem.num_variables()) {  // (also for 0 variables)
     if (options_.project_equalities && problem.num_variables() > 0) {
       result.projection = ProjectOntoEqualityRows(problem, &result.qp.x);
-      if (result.projection.applied && result.qp.y.size() == problem.num_constraints()) {
-        result.qp.residuals = ComputeResiduals(problem, result.qp.x, result.qp.y);
+      if (result.projection.applied) {
+        // The reported objective and residuals are those of the projected point.
+        if (result.qp.y.size() == problem.num_constraints()) {
+          result.qp.residuals = ComputeResiduals(problem, result.qp.x, result.qp.y);
+        }
+        result.qp.objective = problem.Objective(result.qp.x);
       }
     }
     std::string message;

@@ -14,6 +14,8 @@
 #include "core/map_io/load_map.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/plan_json.h"
+#include "core/pipeline/stage_options.h"
+#include "solvers/qp/equality_projection.h"
 #include "solvers/qp/qp_registry.h"
 
 namespace trajlab {
@@ -437,6 +439,57 @@ TEST(Pipeline, ImpossibleTimingIsAFailureStatusNotACrash) {
     EXPECT_FALSE(s.failed_stage.empty());
     EXPECT_FALSE(s.message.empty());
   }
+}
+
+// BuildFinalQp rebuilds the QP the backend solved last: solving it again with the config's
+// backend (deterministic) gives back the plan's solution, and its objective at that point is
+// the one the plan reported. The QP of a failed (infeasible) final solve is exported too.
+TEST(Pipeline, FinalQpIsTheProblemTheBackendSolved) {
+  const Home& home = TheHome();
+  const Pipeline pipeline = Pipeline::FromFile(kPaper);
+  const PreparedMap prepared = pipeline.Prepare(home.env.map);
+  const PlanResult r = pipeline.Plan(prepared, home.start, home.goal);
+  ASSERT_EQ(r.status, Status::kSuccess) << r.message;
+  QpProblem problem;
+  std::string error;
+  ASSERT_TRUE(pipeline.BuildFinalQp(r, &problem, &error)) << error;
+  EXPECT_EQ(problem.num_variables(), r.qp.variables);
+  EXPECT_EQ(problem.num_constraints(), r.qp.constraints);
+  const std::unique_ptr<QpSolver> solver = CreateQpSolver(pipeline.config().qp);
+  QpSolution again = solver->Solve(problem, pipeline.config().qp.settings);
+  ASSERT_EQ(again.status, r.qp.solution.status) << again.message;
+  // The optimizer's last step (docs/bezier_corridor.md, project_equalities).
+  ASSERT_TRUE(pipeline.config().formulation.bezier.project_equalities);
+  ProjectOntoEqualityRows(problem, &again.x);
+  ASSERT_EQ(again.x.size(), r.qp.solution.x.size());
+  EXPECT_EQ(again.iterations, r.qp.solution.iterations);
+  EXPECT_LE((again.x - r.qp.solution.x).lpNorm<Eigen::Infinity>(),
+            1e-12 * (1.0 + r.qp.solution.x.lpNorm<Eigen::Infinity>()));
+  EXPECT_NEAR(problem.Objective(r.qp.solution.x), r.qp.solution.objective,
+              1e-12 * (1.0 + std::abs(r.qp.solution.objective)));
+
+  // Too little time and no retry: the exported QP is the infeasible one, and a second
+  // backend (ipm, not the config's admm) certifies it infeasible as well.
+  ConfigValue tree = PaperTree();
+  Set(&tree, "timealloc.factor", "50");
+  Set(&tree, "formulation.time_scaling_retry.max_tries", "0");
+  const Pipeline fast = Pipeline::FromConfig(tree);
+  const PlanResult f = fast.Plan(prepared, home.start, home.goal);
+  ASSERT_EQ(f.status, Status::kInfeasible) << f.message;
+  ASSERT_TRUE(fast.BuildFinalQp(f, &problem, &error)) << error;
+  const std::unique_ptr<QpSolver> ipm = QpSolverRegistry().Create("ipm");
+  EXPECT_EQ(ipm->Solve(problem, QpSettings{}).status, Status::kInfeasible);
+
+  // Nothing to export: another formulation, or a plan that stopped before its QP.
+  const Pipeline min_snap =
+      Pipeline::FromFile(kSourceDir + "/configs/ablations/min_snap_waypoints.yaml");
+  const PlanResult m = min_snap.Plan(prepared, home.start, home.goal);
+  EXPECT_FALSE(min_snap.BuildFinalQp(m, &problem, &error));
+  EXPECT_NE(error.find("min_snap_waypoints"), std::string::npos) << error;
+  const PlanResult blocked = pipeline.Plan(prepared, home.start, Eigen::Vector2d(-5.0, -5.0));
+  ASSERT_NE(blocked.status, Status::kSuccess);
+  EXPECT_FALSE(pipeline.BuildFinalQp(blocked, &problem, &error));
+  EXPECT_NE(error.find(blocked.failed_stage), std::string::npos) << error;
 }
 
 TEST(DensifyPath, ChainsLineOfSightSegmentsWithoutCuttingCorners) {

@@ -1,6 +1,7 @@
 // `trajlab plan`: the report, the output files and the exit codes (0 success, 1 a failed
 // stage, 2 bad input).
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -9,6 +10,7 @@
 
 #include "bench/commands/config_command.h"
 #include "bench/commands/plan_command.h"
+#include "solvers/qp/qp_json.h"
 #include "tests/core/temp_dir.h"
 
 namespace trajlab {
@@ -108,6 +110,37 @@ TEST(PlanCommand, ExitCodesForBadInputAndFailedStages) {
   const nlohmann::json metrics = nlohmann::json::parse(ReadBytes(dir.Path("failed/metrics.json")));
   EXPECT_EQ(metrics["failed_stage"], "qp");
   EXPECT_EQ(metrics["stages"]["verification"]["status"], "not_run");
+}
+
+// --export-qp writes the final QP in the JSON format (read back here); asking for it with the
+// min_snap formulation is bad input (2), and nothing is written.
+TEST(PlanCommand, ExportsTheFinalQp) {
+  TempDir dir;
+  std::string out, err;
+  PlanArgs args = TurtlebotArgs();
+  args.export_qp = dir.Path("final_qp.json");
+  ASSERT_EQ(RunPlan(args, &out, &err), 0) << out << err;
+  QpProblem problem;
+  std::string error;
+  ASSERT_TRUE(ReadQpProblemJson(args.export_qp, &problem, &error)) << error;
+  const std::string metrics_line = "wrote " + args.export_qp + " (n = " +
+                                   std::to_string(problem.num_variables()) + ", m = " +
+                                   std::to_string(problem.num_constraints()) + ")";
+  EXPECT_NE(out.find(metrics_line), std::string::npos) << out;
+  // Degree 7, two axes: 16 control points per segment, one segment per corridor box.
+  args.out_dir = dir.Path("out");
+  ASSERT_EQ(RunPlan(args, &out, &err), 0) << out << err;
+  const nlohmann::json corridor = nlohmann::json::parse(ReadBytes(dir.Path("out/corridor.json")));
+  EXPECT_EQ(problem.num_variables(), 16 * static_cast<int>(corridor["boxes"].size()));
+
+  args = TurtlebotArgs();
+  args.config = kSourceDir + "/configs/ablations/min_snap_waypoints.yaml";
+  args.export_qp = dir.Path("none.json");
+  EXPECT_EQ(RunPlan(args, &out, &err), 2) << out << err;
+  EXPECT_NE(err.find("--export-qp: nothing written: only the bezier_corridor formulation"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(std::ifstream(args.export_qp).good());
 }
 
 TEST(ConfigCheckCommand, ValidatesWithoutRunning) {
