@@ -59,3 +59,7 @@ qp:
   type: admm
   eps_abs: 1.0e-6
   eps_rel: 1.0e-6
+  # admm needs thousands of iterations on corridor QPs (their reduced Hessian has condition
+  # numbers up to ~1e15: docs/bezier_corridor.md, "Conditioning"); at the default 10 000 two of
+  # the 17 paper_ablation queries stopped at the limit, with 50 000 all 17 are solved.
+  max_iter: 50000
