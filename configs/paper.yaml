@@ -53,7 +53,7 @@ qp:
   # §2.3 says only "the QP solver is used"; admm is trajlab's OSQP-style solver, at its
   # default tolerances. Continuity and boundary (eqs. 9-10) do not depend on them: the
   # optimizer projects admm's x onto those equality rows after the solve
-  # (docs/bezier_corridor.md, project_equalities), so the jumps are ~1e-13 whatever eps is.
+  # (docs/bezier_corridor.md, project_equalities), so the jumps are <= 2e-10 whatever eps is.
   # Tighter eps (1e-8) made admm hit its iteration limit on the complex home's across-home
   # query, which it solves at 1e-6.
   type: admm

@@ -225,7 +225,7 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
 
   if (result.qp.x.size() == problem.num_variables()) {  // (also for 0 variables)
     if (options_.project_equalities && problem.num_variables() > 0) {
-      result.projection = ProjectOntoEqualityRows(problem, &result.qp.x);
+      result.projection = ProjectOntoEqualityRows(problem, &result.qp.x, &result.qp.y);
       if (result.projection.applied) {
         // The reported objective and residuals are those of the projected point.
         if (result.qp.y.size() == problem.num_constraints()) {

@@ -460,7 +460,7 @@ TEST(Pipeline, FinalQpIsTheProblemTheBackendSolved) {
   ASSERT_EQ(again.status, r.qp.solution.status) << again.message;
   // The optimizer's last step (docs/bezier_corridor.md, project_equalities).
   ASSERT_TRUE(pipeline.config().formulation.bezier.project_equalities);
-  ProjectOntoEqualityRows(problem, &again.x);
+  ProjectOntoEqualityRows(problem, &again.x, &again.y);
   ASSERT_EQ(again.x.size(), r.qp.solution.x.size());
   EXPECT_EQ(again.iterations, r.qp.solution.iterations);
   EXPECT_LE((again.x - r.qp.solution.x).lpNorm<Eigen::Infinity>(),
