@@ -140,6 +140,7 @@ void DistanceField::Compute(const GridMap& map, const DistanceFieldOptions& opti
   signed_.resize(cells.size());
   const double res = resolution_;
   const bool bounded = options.outside_is_blocked;
+  outside_is_blocked_ = bounded;
   for (int y = 0; y < height_; ++y) {
     // Cells outside the map are at whole-cell offsets, so the nearest outside centre is
     // straight across the nearest edge: min(x + 1, W - x, y + 1, H - y) cells away.
@@ -190,7 +191,12 @@ double DistanceField::Clearance(const Eigen::Vector2d& world_point) const {
       origin_ + resolution_ * Eigen::Vector2d(width_, height_);
   const Eigen::Vector2d nearest = world_point.cwiseMax(origin_).cwiseMin(max_corner);
   const double outside_by = (world_point - nearest).norm();
-  const double inside_value = InterpolateInside(nearest);
+  double inside_value = InterpolateInside(nearest);
+  if (outside_by == 0.0 && outside_is_blocked_) {
+    const Eigen::Vector2d to_low = world_point - origin_;
+    const Eigen::Vector2d to_high = max_corner - world_point;
+    inside_value = std::min(inside_value, std::min(to_low.minCoeff(), to_high.minCoeff()));
+  }
   if (outside_by == 0.0) return inside_value;
   return std::min(0.0, inside_value) - outside_by;
 }

@@ -68,6 +68,7 @@ class DistanceField {
   double resolution() const { return resolution_; }
   const Eigen::Vector2d& origin() const { return origin_; }
   bool empty() const { return width_ == 0 || height_ == 0; }
+  bool outside_is_blocked() const { return outside_is_blocked_; }
   bool InBounds(const Cell& c) const {
     return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
   }
@@ -87,8 +88,11 @@ class DistanceField {
   // Signed clearance at a world point in metres (negative = inside an obstacle): bilinear
   // interpolation of S between the four surrounding cell centres. In the half-cell strip
   // along the map's edge the point is clamped onto the lattice of centres (constant
-  // extension outward). A point outside the map gets min(0, Clearance(nearest map point))
-  // minus its distance to the map, which is negative. An all-free field without
+  // extension outward), and with outside_is_blocked the value is also capped by the point's
+  // distance to the map's edge, so that it falls continuously to 0 there (the exterior is an
+  // obstacle; without the cap it would drop by r/2 across the edge). A point outside the map
+  // gets min(0, Clearance(nearest map point)) minus its distance to the map, which is
+  // negative. An all-free field without
   // outside_is_blocked gives +infinity; an all-blocked one -infinity; an empty field or a
   // non-finite point -infinity.
   double Clearance(const Eigen::Vector2d& world_point) const;
@@ -110,6 +114,7 @@ class DistanceField {
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   // Same sign and magnitude everywhere (only infinities), so interpolation is skipped.
   bool uniform_infinite_ = false;
+  bool outside_is_blocked_ = true;  // the options of the last Compute
 
   std::vector<double> squared_to_blocked_;
   std::vector<double> squared_to_free_;

@@ -22,8 +22,19 @@ namespace {
 
 // DistanceField::Clearance is Lipschitz with a constant ≤ √2 + 1 (bilinear interpolation of
 // cell-centre values of which neighbours differ by at most one cell width: each partial
-// derivative ≤ 1; beyond the map edge 1 more for the distance outside); 2.5 bounds it.
+// derivative ≤ 1; beyond the map edge 1 more for the distance outside; with
+// outside_is_blocked capped by the 1-Lipschitz distance to the edge, which makes it
+// continuous there); 2.5 bounds it. Without outside_is_blocked it jumps at the map's edge
+// (positive inside, negative outside), so there every sample that could reach the edge is
+// evaluated.
 constexpr double kClearanceLipschitz = 2.5;
+
+// Distance from p to the edge of the field's map rectangle (≤ 0 outside it).
+double DistanceToMapEdge(const DistanceField& field, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d high =
+      field.origin() + field.resolution() * Eigen::Vector2d(field.width(), field.height());
+  return std::min((p - field.origin()).minCoeff(), (high - p).minCoeff());
+}
 
 // Euclidean distance of p outside the box (0 inside or on it).
 template <class Point>
@@ -187,7 +198,9 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
           sampled.corridor_distance_union_m = std::max(sampled.corridor_distance_union_m, nearest);
           due = t;  // outside its box: the union distance is evaluated at every sample
         } else {
-          due = std::min(due, NextDue(t, sampled.corridor_distance_own_m - signed_own,
+          // The union distance (≤ the own-box one) can only be missed while its running
+          // maximum is not exceeded, so that smaller maximum sets the margin for both.
+          due = std::min(due, NextDue(t, sampled.corridor_distance_union_m - signed_own,
                                       bound.speed_norm));
         }
       }
@@ -201,6 +214,10 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
         }
         due = std::min(due, NextDue(t, clearance - sampled.min_clearance_m,
                                     kClearanceLipschitz * bound.speed_norm));
+        if (!input.field->outside_is_blocked()) {
+          due = std::min(due, NextDue(t, DistanceToMapEdge(*input.field, Eigen::Vector2d(p[0], p[1])),
+                                      bound.speed_norm));
+        }
       }
     }
   }

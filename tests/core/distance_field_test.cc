@@ -251,12 +251,17 @@ TEST(DistanceField, ClearanceWithinTheDocumentedErrorOfTheTrueDistance) {
   }
 }
 
-TEST(DistanceField, OutsideTheMapIsNegativeAndEdgeStripIsClamped) {
+TEST(DistanceField, OutsideTheMapIsNegativeAndTheEdgeStripFallsToZero) {
   GridMap map(10, 8, 0.1, Eigen::Vector2d(1.0, -2.0));
   const DistanceField field(map);  // all free: only the exterior bounds the clearance
-  // Border cell centres are half a cell from the edge; the edge strip repeats them.
+  // Border cell centres are half a cell from the edge; in the strip between them and the
+  // edge the (blocked) exterior is nearer than the repeated centre value: the distance to
+  // the edge, 0 on it, so Clearance is continuous across the edge.
+  const double y = map.CellCenter({0, 4}).y();
   EXPECT_NEAR(field.Clearance(map.CellCenter({0, 4})), 0.05, 1e-12);
-  EXPECT_NEAR(field.Clearance(Eigen::Vector2d(1.0, map.CellCenter({0, 4}).y())), 0.05, 1e-12);
+  EXPECT_NEAR(field.Clearance(Eigen::Vector2d(1.02, y)), 0.02, 1e-12);
+  EXPECT_NEAR(field.Clearance(Eigen::Vector2d(1.0, y)), 0.0, 1e-12);
+  EXPECT_NEAR(field.Clearance(Eigen::Vector2d(1.0 - 1e-9, y)), -1e-9, 1e-12);
   EXPECT_NEAR(field.Clearance(map.CellCenter({4, 4})), 0.35, 1e-12);  // 4 cells to the top edge
   EXPECT_NEAR(field.Clearance(Eigen::Vector2d(0.7, map.CellCenter({0, 4}).y())), -0.3, 1e-12);
   EXPECT_LT(field.Clearance(Eigen::Vector2d(1.5, -2.0001)), 0.0);
@@ -285,8 +290,10 @@ TEST(DistanceField, DegenerateFields) {
   EXPECT_EQ(blocked_field.Clearance(Eigen::Vector2d(1.0, 1.0)), -kInf);
   EXPECT_EQ(blocked_field.DistanceToBlocked({1, 1}), 0.0);
 
+  // One free cell: its centre value 0.5, capped by the distance to the nearest edge (0.1).
   const GridMap one_cell(1, 1, 1.0, Eigen::Vector2d::Zero());
-  EXPECT_NEAR(DistanceField(one_cell).Clearance(Eigen::Vector2d(0.3, 0.9)), 0.5, 1e-12);
+  EXPECT_NEAR(DistanceField(one_cell).Clearance(Eigen::Vector2d(0.3, 0.9)), 0.1, 1e-12);
+  EXPECT_NEAR(DistanceField(one_cell).Clearance(Eigen::Vector2d(0.5, 0.5)), 0.5, 1e-12);
 
   EXPECT_EQ(DistanceField(GridMap()).Clearance(Eigen::Vector2d::Zero()), -kInf);
 }

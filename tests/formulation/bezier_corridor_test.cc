@@ -817,6 +817,80 @@ TEST(TrajectoryVerifier, SkippedSamplesLeaveEveryExtremumExact) {
   EXPECT_GT(skipped_somewhere, 5);
 }
 
+// Brute force over every sample time: the largest distance outside the union of `boxes` and
+// the smallest clearance.
+void BruteForceCorridorAndClearance(const PolynomialTrajectory& trajectory, double spacing,
+                                    int samples, const std::vector<AxisAlignedBox>& boxes,
+                                    const DistanceField* field, double* united, double* best) {
+  *united = 0.0;
+  *best = INFINITY;
+  for (int k = 0; k < samples; ++k) {
+    const double t = std::min(k * spacing, trajectory.total_duration());
+    const Eigen::VectorXd p = trajectory.Evaluate(t, 0);
+    double nearest = INFINITY;
+    for (const AxisAlignedBox& box : boxes) {
+      nearest = std::min(nearest, (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm());
+    }
+    if (!boxes.empty()) *united = std::max(*united, nearest);
+    if (field) *best = std::min(*best, field->Clearance(Eigen::Vector2d(p[0], p[1])));
+  }
+}
+
+// Two cases the random curves above do not reach (both found in review): a curve that leaves
+// its own box deep into the next one and later bulges a little outside the union (the union's
+// running maximum, not the own box's, bounds what a skipped sample may hide), and a curve that
+// crosses the map's edge by 1 mm (Clearance falls continuously to 0 at the edge when the
+// exterior is blocked; without that, every sample near the edge is evaluated).
+TEST(TrajectoryVerifier, SkippedSamplesHonourOverlappingBoxesAndTheMapEdge) {
+  TrajectoryVerifier verifier;
+  {
+    const std::vector<AxisAlignedBox> boxes = {Box(0, 0, 1, 1), Box(1, 0, 3, 1)};
+    Eigen::MatrixXd line(2, 2), bump(2, 3);
+    line << 0.5, 2.0, 0.5, 0.9;        // (0.5, 0.5) -> (2, 0.9) in 1 s: leaves box 0 by 1 m
+    bump << 2.0, 2.0, 2.0, 0.9, 1.2, 0.9;  // up to y = 1.05 in 10 s: 5 cm outside both boxes
+    const PolynomialTrajectory trajectory(
+        {1.0, 10.0}, {BezierSegment(line, 1.0).MonomialCoefficients(),
+                      BezierSegment(bump, 10.0).MonomialCoefficients()});
+    TrajectoryVerificationInput check;
+    check.boxes = boxes;
+    const TrajectoryVerificationReport report = verifier.Verify(trajectory, check);
+    ASSERT_EQ(report.status, Status::kSuccess) << report.message;
+    double united = 0.0, unused = 0.0;
+    BruteForceCorridorAndClearance(trajectory, report.sampled.spacing_s, report.sampled.samples,
+                                   boxes, nullptr, &united, &unused);
+    EXPECT_NEAR(united, 0.05, 1e-6);
+    EXPECT_NEAR(report.sampled.corridor_distance_union_m, united, 1e-12);
+    EXPECT_LT(report.sampled.evaluated_samples, report.sampled.samples);  // it still skips
+  }
+  GridMap map(40, 40, 0.05, Eigen::Vector2d(0.0, 0.0));
+  map.Set(Cell{20, 20}, Occupancy::kOccupied);
+  for (const bool blocked_outside : {true, false}) {
+    DistanceFieldOptions options;
+    options.outside_is_blocked = blocked_outside;
+    const DistanceField field(map, options);
+    if (blocked_outside) {  // continuous across the edge: both sides ~0
+      EXPECT_NEAR(field.Clearance(Eigen::Vector2d(1e-9, 1.0)), 0.0, 1e-8);
+      EXPECT_NEAR(field.Clearance(Eigen::Vector2d(-1e-9, 1.0)), 0.0, 1e-8);
+    }
+    Eigen::MatrixXd fast(2, 2), past_edge(2, 3);
+    fast << 1.0525, 1.5, 1.025, 1.025;             // a fast start by the blocked cell
+    past_edge << 0.001, -0.003, 0.001, 1.0, 1.0, 1.0;  // 1 mm beyond the left edge at t = 0.6
+    const PolynomialTrajectory trajectory(
+        {0.1, 1.0}, {BezierSegment(fast, 0.1).MonomialCoefficients(),
+                     BezierSegment(past_edge, 1.0).MonomialCoefficients()});
+    TrajectoryVerificationInput check;
+    check.field = &field;
+    const TrajectoryVerificationReport report = verifier.Verify(trajectory, check);
+    ASSERT_EQ(report.status, Status::kSuccess) << report.message;
+    double unused = 0.0, best = 0.0;
+    BruteForceCorridorAndClearance(trajectory, report.sampled.spacing_s, report.sampled.samples,
+                                   {}, &field, &unused, &best);
+    EXPECT_NEAR(best, -0.001, 1e-9) << "outside_is_blocked " << blocked_outside;
+    EXPECT_NEAR(report.sampled.min_clearance_m, best, 1e-12)
+        << "outside_is_blocked " << blocked_outside;
+  }
+}
+
 TEST(TrajectoryVerifier, RejectsMismatchedInput) {
   Eigen::MatrixXd line(2, 2);
   line << 0.0, 1.0, 0.0, 1.0;
