@@ -168,8 +168,8 @@ class BezierCorridorFormulation {
                  std::string* message) const;
 
   // After a failed solve: the inequality rows the evidence points at, at most `count`.
-  // With duals of the right size (admm returns its diverging dual iterate, whose direction
-  // is the primal infeasibility certificate δy), rows ranked by |y|; otherwise by the
+  // With duals of the right size (admm and ipm return the primal infeasibility certificate
+  // δy as y), rows ranked by |y|; otherwise by the
   // violation at x (Ipopt stops at a point of locally minimal infeasibility). Empty when
   // neither is available.
   std::vector<TightConstraint> TightestConstraints(const QpProblem& problem,

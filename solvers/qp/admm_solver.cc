@@ -697,9 +697,16 @@ bool AdmmRun::DualInfeasible() {
   const double cost_unscale = 1.0 / cost_scale_;
   if (!(q_.dot(delta_n_) * cost_unscale <= -eps)) return false;
   MultiplySymmetricUpper(p_, delta_n_.data(), work_n_.data());
+  // Also flat relative to the problem's own curvature (kFlatCurvature, qp_solver.h), in the
+  // scaled problem: a small positive curvature passes the absolute test above.
+  double step_norm = 0.0, p_max = 0.0, curvature = 0.0;
+  for (int j = 0; j < n_; ++j) step_norm = std::max(step_norm, std::abs(delta_n_[j]));
+  for (double v : p_.values) p_max = std::max(p_max, std::abs(v));
   for (int j = 0; j < n_; ++j) {
     if (std::abs(d_inv_[j] * work_n_[j]) * cost_unscale > eps) return false;
+    curvature = std::max(curvature, std::abs(work_n_[j]));
   }
+  if (curvature > kFlatCurvature * p_max * step_norm) return false;
   Multiply(a_, delta_n_.data(), work_m_.data());
   for (int i = 0; i < m_; ++i) {
     const double v = e_inv_[i] * work_m_[i];
@@ -999,6 +1006,7 @@ QpSolution AdmmRun::Run() {
         }
       }
       if (PrimalInfeasible()) {
+        y_ = delta_m_;  // the certificate δy (not the diverging iterate) is returned as y
         std::ostringstream os;
         os << "admm: primal infeasibility certificate at iteration " << iter;
         return Finish(Status::kInfeasible, os.str());

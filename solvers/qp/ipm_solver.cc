@@ -116,6 +116,7 @@ class IpmRun {
   VectorXd x_, y_, s_lo_, s_hi_, z_lo_, z_hi_;
   VectorXd w_, px_, aty_, r_d_, r_lo_, r_hi_, r_eq_, weight_;
   // Direction and work buffers.
+  double p_max_ = 0.0;  // max |Pᵢⱼ|: the scale a recession direction's flatness is judged on
   VectorXd dx_, dy_, ds_lo_, ds_hi_, dz_lo_, dz_hi_, rhs_, rhs_copy_, work_, adx_, c_lo_, c_hi_,
       row_work_;
   // The last iterate that passed the residual test with complementarity within the residual
@@ -190,7 +191,14 @@ bool IpmRun::Setup(std::string* error) {
   at_.makeCompressed();  // column t = row t of A, read through outerIndexPtr below
 
   // Which inequality rows fold into the (1,1) block (no fill: their columns pairwise in P).
-  const SparseMatrix& P = problem_.P;
+  // RowFoldsWithoutFill reads P's pattern as compressed CSC (no reserved gaps).
+  SparseMatrix compressed;
+  if (!problem_.P.isCompressed()) {
+    compressed = problem_.P;
+    compressed.makeCompressed();
+  }
+  const SparseMatrix& P = problem_.P.isCompressed() ? problem_.P : compressed;
+  p_max_ = MaxAbsEntry(P);
   kkt_index_.assign(k_, -1);
   int kept = 0;
   for (int t = 0; t < k_; ++t) {
@@ -402,6 +410,10 @@ double IpmRun::MaxStep() const {
 }
 
 void IpmRun::FullMultipliers(const VectorXd& y_rows, VectorXd* y) const {
+  if (y_rows.size() != k_) {  // Setup stopped before the iterates existed
+    y->resize(0);
+    return;
+  }
   y->setZero(problem_.num_constraints());
   for (int t = 0; t < k_; ++t) (*y)[rows_[t]] = y_rows[t] * scale_[t];
 }
@@ -429,23 +441,33 @@ bool IpmRun::PrimalInfeasible() {
     if (!(support <= -eps)) return false;
     return InfNorm(at_ * direction) / norm <= eps;
   };
-  return certifies(y_) || certifies(dy_);
+  if (certifies(y_)) return true;
+  if (!certifies(dy_)) return false;
+  y_ = dy_;  // the direction that certified is what Finish returns as y
+  return true;
 }
 
-// Recession direction δx = x/‖x‖: ‖Pδx‖∞ ≤ ε, qᵀδx ≤ −ε, Aδx within the rows' recession cones.
+// Recession direction δx (x/‖x‖, or the last step dx/‖dx‖): qᵀδx ≤ −ε, ‖Pδx‖∞ ≤ ε and
+// ≤ kFlatCurvature·max|P| (flat relative to the problem's own curvature, not only in absolute
+// terms), Aδx within the rows' recession cones.
 bool IpmRun::DualInfeasible() {
-  const double norm = InfNorm(x_);
-  if (!(norm > options_.infeasibility_growth)) return false;  // the start is x = 0
+  if (!(InfNorm(x_) > options_.infeasibility_growth)) return false;  // the start is x = 0
   const double eps = options_.eps_dual_inf;
-  const VectorXd dx = x_ / norm;
-  if (!(problem_.q.dot(dx) <= -eps)) return false;
-  if (InfNorm(problem_.P.selfadjointView<Eigen::Upper>() * dx) > eps) return false;
-  const VectorXd adx = a_ * dx;
-  for (int t = 0; t < k_; ++t) {
-    if (std::isfinite(hi_[t]) && adx[t] > eps) return false;
-    if (std::isfinite(lo_[t]) && adx[t] < -eps) return false;
-  }
-  return true;
+  const double flat = std::min(eps, kFlatCurvature * p_max_);
+  auto certifies = [&](const VectorXd& direction) {
+    const double norm = InfNorm(direction);
+    if (!(norm > 0.0)) return false;
+    const VectorXd dx = direction / norm;
+    if (!(problem_.q.dot(dx) <= -eps)) return false;
+    if (!(InfNorm(problem_.P.selfadjointView<Eigen::Upper>() * dx) <= flat)) return false;
+    const VectorXd adx = a_ * dx;
+    for (int t = 0; t < k_; ++t) {
+      if (std::isfinite(hi_[t]) && adx[t] > eps) return false;
+      if (std::isfinite(lo_[t]) && adx[t] < -eps) return false;
+    }
+    return true;
+  };
+  return certifies(x_) || certifies(dx_);
 }
 
 QpSolution IpmRun::Finish(Status status, const std::string& message) {
@@ -554,6 +576,11 @@ QpSolution IpmRun::Run() {
       return Finish(Status::kIterationLimit, os.str());
     }
     if (settings_.time_limit > 0.0 && watch_.Seconds() > settings_.time_limit) {
+      if (have_acceptable_) {
+        x_ = acceptable_x_;
+        y_ = acceptable_y_;
+        return Finish(Status::kSuccess, "");
+      }
       std::ostringstream os;
       os << "ipm: time limit of " << settings_.time_limit << " s reached after " << iter
          << " iterations";

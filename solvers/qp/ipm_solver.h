@@ -18,7 +18,8 @@
 // eps_abs + eps_rel·scale) AND a complementarity Σ sλ below gap_factor × (eps_abs + eps_rel ×
 // the objective's magnitude) — an interior point with a large gap passes the residual tests
 // without being optimal. Infeasibility: the same certificates as admm (Farkas direction
-// y/‖y‖ once ‖y‖ has grown by infeasibility_growth; a recession direction x/‖x‖ once ‖x‖ has),
+// y/‖y‖ or the last dy once ‖y‖ has grown by infeasibility_growth, returned as y; a recession
+// direction x/‖x‖ or dx/‖dx‖, flat relative to P's own scale, once ‖x‖ has),
 // else a stall (no progress for stall_iterations) ends with kSolverError at the last point.
 #pragma once
 

@@ -84,6 +84,16 @@ bool WithinTolerance(const Evaluation& e, const QpSettings& s, bool check_dual) 
 
 }  // namespace
 
+double MaxAbsEntry(const SparseMatrix& matrix) {
+  double largest = 0.0;
+  for (int col = 0; col < matrix.outerSize(); ++col) {  // compressed or not
+    for (SparseMatrix::InnerIterator it(matrix, col); it; ++it) {
+      largest = std::max(largest, std::abs(it.value()));
+    }
+  }
+  return largest;
+}
+
 QpResiduals ComputeResiduals(const QpProblem& p, const Eigen::VectorXd& x,
                              const Eigen::VectorXd& y) {
   return Evaluate(p, x, y).residuals;

@@ -50,6 +50,15 @@ bool ResidualsWithinTolerance(const QpProblem& problem, const Eigen::VectorXd& x
                               const Eigen::VectorXd& y, const QpSettings& settings,
                               bool check_dual = true);
 
+// A recession direction d of an "unbounded" certificate must be flat relative to the
+// problem's own curvature, ‖Pd‖∞ ≤ kFlatCurvature·max|Pᵢⱼ|·‖d‖∞, besides the backend's
+// tolerance test: with a small but positive curvature (P = 1e-8, q = −1: the minimum is at
+// 1e8) the absolute tests of the certificates pass and would call a bounded QP unbounded.
+constexpr double kFlatCurvature = 1e-9;
+
+// max |Pᵢⱼ| over the stored entries (0 for an empty matrix).
+double MaxAbsEntry(const SparseMatrix& matrix);
+
 struct QpSolution {
   Status status = Status::kSolverError;
   std::string message;       // why, when status is not kSuccess

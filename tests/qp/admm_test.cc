@@ -225,6 +225,34 @@ TEST(AdmmTest, UnboundedLinearProgramIsReportedUnbounded) {
   EXPECT_EQ(AdmmSolver().Solve(p, QpSettings{}).status, Status::kUnbounded);
 }
 
+// admm's infeasible answers carry the certificate δy = yᵏ − yᵏ⁻¹ as y (the diverging iterate
+// yᵏ itself only points that way asymptotically: ‖Aᵀy‖/‖y‖ was 2e-4 – 0.18 here), checked on
+// the unscaled data.
+TEST(AdmmTest, InfeasibleAnswersCarryAFarkasCertificate) {
+  const testing_util::InfeasibleSweep sweep =
+      testing_util::SweepInfeasibleQps(AdmmSolver(), QpSettings{}, 2027, 60, 1e-4);
+  EXPECT_EQ(sweep.successes, 0);
+  EXPECT_GE(sweep.infeasible, 45);  // the others: unbounded (also a valid certificate) or a stall
+  for (const std::string& failure : sweep.bad_certificates) ADD_FAILURE() << failure;
+}
+
+// min ½·1e-8·x² − x, x ≥ 0 is bounded (minimum −5e7 at 1e8): the curvature is small but not
+// zero relative to P itself, so no unboundedness certificate (it used to be one). admm may
+// not reach 1e8 within its limit, but it must not call the problem unbounded.
+TEST(AdmmTest, SmallCurvatureIsNotReportedUnbounded) {
+  QpProblem p;
+  p.P = Sparse(Eigen::MatrixXd::Constant(1, 1, 1e-8));
+  p.q = Eigen::VectorXd::Constant(1, -1.0);
+  p.A = Sparse(Eigen::MatrixXd::Ones(1, 1));
+  p.l = Eigen::VectorXd::Zero(1);
+  p.u = Eigen::VectorXd::Constant(1, INFINITY);
+  const QpSolution s = AdmmSolver().Solve(p, QpSettings{});
+  EXPECT_NE(s.status, Status::kUnbounded) << s.message;
+  if (s.status == Status::kSuccess) {
+    EXPECT_NEAR(s.objective, -5e7, 50.0);
+  }
+}
+
 QpProblem Qafiro() {
   QpsModel model;
   std::string error;

@@ -197,6 +197,37 @@ TEST(IpmTest, InfeasibleCorridorQpGetsACertificate) {
       << tight[0].description;
 }
 
+// Whenever ipm says infeasible, the y it returns is a Farkas certificate of the problem
+// (checked here on the unscaled data, independently of ipm's own scaled test; before the fix
+// the multipliers were returned even when only the last step had certified, and 137 of 265
+// such answers in a 300-problem fuzz run carried no certificate).
+TEST(IpmTest, InfeasibleAnswersCarryAFarkasCertificate) {
+  const testing_util::InfeasibleSweep sweep =
+      testing_util::SweepInfeasibleQps(IpmSolver(), Tolerance(1e-6), 2026, 150, 1e-5);
+  EXPECT_EQ(sweep.successes, 0);
+  EXPECT_GE(sweep.infeasible, 120);  // the others: unbounded (also a valid certificate) or a stall
+  for (const std::string& failure : sweep.bad_certificates) ADD_FAILURE() << failure;
+}
+
+// A small positive curvature is not a recession direction: min ½·1e-8·x² − x (s.t. x ≥ 0)
+// has its minimum −5e7 at x = 1e8, which both certificates' absolute tests used to call
+// unbounded. A genuinely flat direction (the same with P = 0) is still unbounded.
+TEST(IpmTest, SmallCurvatureIsBoundedAndZeroCurvatureIsUnbounded) {
+  for (const double curvature : {1e-8, 1e-6}) {
+    const QpProblem problem = testing_util::DenseQp(
+        Eigen::MatrixXd::Constant(1, 1, curvature), Eigen::VectorXd::Constant(1, -1.0),
+        Eigen::MatrixXd::Ones(1, 1), Eigen::VectorXd::Zero(1),
+        Eigen::VectorXd::Constant(1, INFINITY));
+    const QpSolution s = IpmSolver().Solve(problem, Tolerance(1e-9));
+    ASSERT_EQ(s.status, Status::kSuccess) << curvature << ": " << s.message;
+    EXPECT_NEAR(s.objective, -0.5 / curvature, 1e-6 * 0.5 / curvature);
+  }
+  const QpProblem flat = testing_util::DenseQp(
+      Eigen::MatrixXd::Zero(1, 1), Eigen::VectorXd::Constant(1, -1.0), Eigen::MatrixXd::Ones(1, 1),
+      Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, INFINITY));
+  EXPECT_EQ(IpmSolver().Solve(flat, Tolerance(1e-6)).status, Status::kUnbounded);
+}
+
 // A row without coefficients is 0 ≤ … ≤ 0-style: harmless when 0 ∈ [l, u], a proof of
 // infeasibility otherwise. A free row (both bounds infinite) is ignored.
 TEST(IpmTest, RowsWithoutCoefficientsAndFreeRows) {

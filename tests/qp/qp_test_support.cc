@@ -162,5 +162,88 @@ double MarosObjectiveTolerance(double published, double relative, double absolut
   return std::abs(published) > 1e-2 ? relative * std::abs(published) : absolute;
 }
 
+QpProblem MakeInfeasibleQp(std::mt19937* rng, int kind) {
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.5, 2.0);
+  const int n = std::uniform_int_distribution<int>(1, 5)(*rng);
+  const int m = std::uniform_int_distribution<int>(1, 7)(*rng);
+  auto random_matrix = [&](int rows, int cols) {
+    Eigen::MatrixXd out(rows, cols);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) out(i, j) = normal(*rng);
+    return out;
+  };
+  const Eigen::MatrixXd r = random_matrix(n, n);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
+  if (kind == 0) P = r * r.transpose();
+  if (kind == 2) P = r.col(0) * r.col(0).transpose();
+  const Eigen::VectorXd q = random_matrix(n, 1);
+  const Eigen::VectorXd a = random_matrix(n, 1), b = random_matrix(n, 1);
+  const bool pair = std::uniform_int_distribution<int>(0, 1)(*rng) == 0;
+  const int extra = pair ? 2 : 3;
+  Eigen::MatrixXd A(m + extra, n);
+  A.topRows(m) = random_matrix(m, n);
+  Eigen::VectorXd l(m + extra), u(m + extra);
+  for (int i = 0; i < m; ++i) l[i] = -uniform(*rng), u[i] = uniform(*rng);
+  if (pair) {
+    A.row(m) = a.transpose();
+    A.row(m + 1) = 2.0 * a.transpose();
+    l[m] = 1.0, u[m] = INFINITY;
+    l[m + 1] = -INFINITY, u[m + 1] = -1.0;
+  } else {
+    A.row(m) = a.transpose();
+    A.row(m + 1) = b.transpose();
+    A.row(m + 2) = (a + b).transpose();
+    l[m] = l[m + 1] = 0.0, u[m] = u[m + 1] = INFINITY;
+    l[m + 2] = -INFINITY, u[m + 2] = -0.5;
+  }
+  return DenseQp(P, q, A, l, u);
+}
+
+bool IsFarkasCertificate(const QpProblem& problem, const Eigen::VectorXd& y, double eps,
+                         std::string* why) {
+  std::ostringstream os;
+  if (y.size() != problem.num_constraints()) {
+    os << "y has " << y.size() << " entries for " << problem.num_constraints() << " rows";
+    *why = os.str();
+    return false;
+  }
+  const double norm = y.cwiseAbs().maxCoeff();
+  if (!(norm > 0.0)) {
+    *why = "y = 0";
+    return false;
+  }
+  const double aty = (problem.A.transpose() * y).cwiseAbs().maxCoeff() / norm;
+  double support = 0.0;
+  for (int i = 0; i < problem.num_constraints(); ++i) {
+    if (y[i] > 0.0) support += problem.u[i] * y[i];
+    if (y[i] < 0.0) support += problem.l[i] * y[i];
+  }
+  support /= norm;  // +inf when y leans on an infinite bound
+  if (aty <= eps && support <= -eps) return true;
+  os << "‖Aᵀy‖∞/‖y‖∞ = " << aty << ", (uᵀy⁺ + lᵀy⁻)/‖y‖∞ = " << support << " (eps " << eps
+     << ")";
+  *why = os.str();
+  return false;
+}
+
+InfeasibleSweep SweepInfeasibleQps(const QpSolver& solver, const QpSettings& settings,
+                                   unsigned seed, int trials, double eps) {
+  std::mt19937 rng(seed);
+  InfeasibleSweep sweep;
+  for (int trial = 0; trial < trials; ++trial) {
+    const QpProblem problem = MakeInfeasibleQp(&rng, trial % 3);
+    const QpSolution s = solver.Solve(problem, settings);
+    if (s.status == Status::kSuccess) ++sweep.successes;
+    if (s.status != Status::kInfeasible) continue;
+    ++sweep.infeasible;
+    std::string why;
+    if (!IsFarkasCertificate(problem, s.y, eps, &why)) {
+      sweep.bad_certificates.push_back("trial " + std::to_string(trial) + ": " + why);
+    }
+  }
+  return sweep;
+}
+
 }  // namespace testing_util
 }  // namespace trajlab

@@ -6,10 +6,12 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "solvers/qp/qp_problem.h"
+#include "solvers/qp/qp_solver.h"
 
 namespace trajlab {
 namespace testing_util {
@@ -46,6 +48,28 @@ struct RandomQp {
 // (two-sided, upper-only or lower-only) and up to 2 single-variable box rows. With
 // equality_only, 1..n−1 equality rows and nothing else.
 RandomQp MakeRandomQp(std::mt19937* rng, int max_n = 4, bool equality_only = false);
+
+// A QP that is primal infeasible by construction: random rows with room around 0, plus either
+// a·x ≥ 1 with 2a·x ≤ −1, or a·x ≥ 0, b·x ≥ 0 with (a + b)·x ≤ −0.5. P is positive definite,
+// zero or rank one (kind = trial % 3); n ∈ [1, 5].
+QpProblem MakeInfeasibleQp(std::mt19937* rng, int kind);
+
+// Whether y (size m) is a Farkas certificate of primal infeasibility of `problem`:
+// ‖Aᵀy‖∞ ≤ eps·‖y‖∞ and uᵀy⁺ + lᵀy⁻ ≤ −eps·‖y‖∞ (no side of an infinite bound in use).
+// `why` says which part fails.
+bool IsFarkasCertificate(const QpProblem& problem, const Eigen::VectorXd& y, double eps,
+                         std::string* why);
+
+// `solver` on `trials` problems of MakeInfeasibleQp (seeded, kinds in turn): how many it called
+// infeasible, how many success (a defect: none is feasible), and for every infeasible answer
+// whose y is not a certificate at `eps`, "trial K: why".
+struct InfeasibleSweep {
+  int infeasible = 0;
+  int successes = 0;
+  std::vector<std::string> bad_certificates;
+};
+InfeasibleSweep SweepInfeasibleQps(const QpSolver& solver, const QpSettings& settings,
+                                   unsigned seed, int trials, double eps);
 
 // Column opt_pdf_1997 of tests/data/maros_meszaros/optimal_values.csv by problem name.
 std::map<std::string, double> PublishedMarosOptima();
