@@ -27,7 +27,7 @@ int CountSteepTurns(const Eigen::Matrix2Xd& polyline, const TurnOptions& options
   }
   int turns = 0;
   double pending = 0.0;         // heading change of the turn being accumulated
-  double pending_start = -1.0;  // arc length where it started (−1: none)
+  double pending_start = -1.0;  // arc length of its last vertex (−1: no pending turn)
   double arc = 0.0;
   auto close_pending = [&] {
     if (pending_start >= 0.0 && std::abs(pending) >= options.min_turn_angle) ++turns;
@@ -38,8 +38,10 @@ int CountSteepTurns(const Eigen::Matrix2Xd& polyline, const TurnOptions& options
     arc += (points[i] - points[i - 1]).norm();
     const double angle = TurnAngle(points[i] - points[i - 1], points[i + 1] - points[i]);
     if (std::abs(angle) < 1e-9) continue;
+    // Merged with the pending turn when within merge_distance of its LAST vertex (consecutive
+    // vertices closer than that are one turn, however long the chain).
     if (pending_start >= 0.0 && arc - pending_start > options.merge_distance) close_pending();
-    if (pending_start < 0.0) pending_start = arc;
+    pending_start = arc;
     pending += angle;
   }
   close_pending();

@@ -163,7 +163,9 @@ std::vector<CellBox> BestChain(const std::vector<CellBox>& boxes, const Cell& st
 CorridorResult BoxInflationCorridor::DoGenerate(const GridMap& map,
                                                 const std::vector<Cell>& path) const {
   CorridorResult result;
-  const int reach = static_cast<int>(std::floor(options_.max_half_size / map.resolution()));
+  // + 1e-9: 0.3 / 0.1 is 2.9999999999999996 in floating point, and means 3 cells.
+  const int reach =
+      static_cast<int>(std::floor(options_.max_half_size / map.resolution() + 1e-9));
   const int min_width =
       std::max(1, static_cast<int>(std::ceil(options_.min_overlap / map.resolution() - 1e-9)));
   std::vector<CellBox> candidates;

@@ -12,16 +12,16 @@
 //    has junction centres a cell apart, so time allocation gives 0.1 s segments next to 8 s
 //    ones and the Bezier QP (snap cost ∝ T^(−7)) becomes hopelessly ill-conditioned. So:
 //    boxes contained in another candidate are dropped, and the corridor is the SHORTEST
-//    chain of the remaining boxes that still covers the path in order — every path cell in
-//    a box of the chain, each box taking over the path where (or before) the previous one
-//    lets go — with consecutive boxes overlapping. A junction narrower than `min_overlap`
+//    chain of the remaining boxes from a box holding the start to one holding the goal,
+//    consecutive boxes overlapping (a shortest path on the overlap graph: it need not contain
+//    every path cell, docs/bezier_corridor.md). A junction narrower than `min_overlap`
 //    (in x or in y) is used only where no chain without one exists. Among chains, the
 //    order of preference is: fewest narrow junctions, fewest boxes, widest narrowest
 //    junction. A box nearly equal to its neighbour is thereby dropped whenever the
 //    neighbours cover its stretch of path, which is the merge the near-equality asks for.
 //
 // Guarantees (the last three also re-checked by CorridorGenerator::Generate): every box is
-// free on the inflated map; every path cell lies in a box; consecutive boxes overlap with
+// free on the inflated map; consecutive boxes overlap with
 // positive area (at least one whole cell); the start lies in the first box and the goal in
 // the last; no box of the corridor is contained in another candidate.
 #pragma once

@@ -506,9 +506,11 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
   RowWriter writer(*this, &a_entries, &lower, &upper, &labels_);
   // A row without variables that its bounds exclude: the problem is infeasible as built.
   auto violated = [&](const RowLabel& label) {
-    // Such rows involve only boundary-fixed points: they move with the durations exactly
-    // when the boundary states are not at rest.
-    duration_dependent_ = start_derivatives.cwiseAbs().maxCoeff() > 0.0 ||
+    // Such rows involve only boundary-fixed points. A hodograph row's bound, v·T^r(n−r)!/n!,
+    // grows with T whatever the boundary states, so longer durations can satisfy it; a
+    // corridor row moves with T only through nonzero boundary derivatives.
+    duration_dependent_ = label.kind != RowLabel::Kind::kCorridor ||
+                          start_derivatives.cwiseAbs().maxCoeff() > 0.0 ||
                           end_derivatives.cwiseAbs().maxCoeff() > 0.0;
     return report(Status::kInfeasible,
                   "the boundary states alone violate " + DescribeRow(label) +

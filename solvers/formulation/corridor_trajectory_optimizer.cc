@@ -202,8 +202,12 @@ CorridorTrajectoryResult CorridorTrajectoryOptimizer::Optimize(
     if (result.qp.status == Status::kInfeasible) {
       if (attempt == 0 || attempt == retry.max_tries) {
         result.infeasibility = result.qp.message;
+        // After a Build infeasibility there is no QP to rank rows of (`problem` is whatever the
+        // interrupted build left); its message names the violated row.
         result.tightest =
-            formulation.TightestConstraints(problem, result.qp, options_.tightest_count);
+            result.qp.backend.empty()
+                ? std::vector<TightConstraint>{}
+                : formulation.TightestConstraints(problem, result.qp, options_.tightest_count);
       }
       if (attempt < retry.max_tries) continue;
       std::ostringstream os;

@@ -26,6 +26,17 @@ TEST(SteepTurns, PolylineCorners) {
   TurnOptions merge;
   merge.merge_distance = 1.5;
   EXPECT_EQ(CountSteepTurns(stairs, merge), 1);
+  // A chain of four 20° vertices 1 m apart (each within 1.5 m of the previous one): one 80°
+  // turn, though its first and last vertices are 3 m apart. Without merging: none is steep.
+  Eigen::Matrix2Xd arc(2, 6);
+  double heading = 0.0;
+  arc.col(0) = Eigen::Vector2d::Zero();
+  for (int i = 1; i < 6; ++i) {
+    arc.col(i) = arc.col(i - 1) + Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    heading += 20 * kPi / 180;
+  }
+  EXPECT_EQ(CountSteepTurns(arc), 0);
+  EXPECT_EQ(CountSteepTurns(arc, merge), 1);
   Eigen::Matrix2Xd repeated(2, 4);  // duplicates are ignored
   repeated << 0, 1, 1, 2, 0, 0, 0, 0;
   EXPECT_EQ(CountSteepTurns(repeated), 0);

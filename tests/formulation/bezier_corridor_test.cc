@@ -438,6 +438,34 @@ TEST(BezierCorridorFormulation, SameOptimumAsThePapersScaledForm) {
             0.999);
 }
 
+// One box, degree 7, rest to rest: every control point is fixed by the boundary rows, so in the
+// eliminated form every velocity row is checked at build. Too short a duration violates them,
+// and since their bound v·T/n grows with T the build infeasibility is retried like a QP one
+// (it was reported as geometric and never retried); the rows form agrees on the tries.
+TEST(CorridorTrajectoryOptimizer, BuildInfeasibilityOfLimitRowsIsRetried) {
+  BezierCorridorInput input;
+  input.boxes = {Box(0.0, 0.0, 3.0, 1.5)};
+  input.start = Eigen::Vector2d(0.5, 0.5);
+  input.goal = Eigen::Vector2d(2.5, 1.0);
+  input.durations = Eigen::VectorXd::Constant(1, 2.0);  // 2.06 m in 2 s: far above 0.25 m/s
+  input.limits = Limits(0.25, 0.25);
+  KktSolver kkt;
+  auto ipopt = MakeIpoptSolver();
+  int tries[2] = {-1, -1};
+  for (const bool eliminate : {true, false}) {
+    CorridorTrajectoryOptimizerOptions options;
+    options.formulation.eliminate_equalities = eliminate;
+    options.time_scaling_retry.max_tries = 12;
+    const QpSolver& solver = eliminate ? static_cast<const QpSolver&>(kkt) : *ipopt;
+    const CorridorTrajectoryResult result =
+        CorridorTrajectoryOptimizer(solver, QpSettings{}, options).Optimize(input);
+    ASSERT_EQ(result.status, Status::kSuccess) << "eliminate " << eliminate << ": " << result.message;
+    EXPECT_GT(result.tries, 0);
+    tries[eliminate ? 0 : 1] = result.tries;
+  }
+  EXPECT_EQ(tries[0], tries[1]);
+}
+
 // ---------------------------------------------------------------- L-shaped corridor
 
 TEST(BezierCorridorFormulation, StaysInLShapedCorridorWhereMinSnapLeavesIt) {

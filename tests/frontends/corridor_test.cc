@@ -103,7 +103,7 @@ bool SideMaximal(const GridMap& map, const CellBox& b, int reach_cells, int dx, 
 TEST(BoxInflation, PropertiesOnRandomMaps) {
   std::mt19937 rng(12345);
   const BoxInflationCorridor generator(BoxInflationOptions{0.5});
-  const int reach = static_cast<int>(std::floor(0.5 / 0.05));
+  const int reach = 10;  // cells: 0.5 m / 0.05 m
   int corridors = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const RandomQuery q = MakeRandomQuery(&rng, 40 + trial % 7, 35, 0.08 + 0.004 * (trial % 10));
@@ -227,7 +227,7 @@ TEST(BoxInflation, ChainIsTheShortestOverThePapersCandidates) {
   std::mt19937 rng(777);
   // min_overlap 0: every overlap qualifies, so the generator's first criterion is the count.
   const BoxInflationCorridor generator(BoxInflationOptions{0.6, 0.0});
-  const int reach = static_cast<int>(std::floor(0.6 / 0.05));
+  const int reach = 12;  // cells: 0.6 m / 0.05 m (in floating point 11.999…: the generator rounds)
   int compared = 0;
   int shortened = 0;
   for (int trial = 0; trial < 40; ++trial) {
