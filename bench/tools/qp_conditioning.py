@@ -108,7 +108,7 @@ def reduced_hessian_report(qp, rows, label):
     return line + "; eigenvalues of ZᵀPZ in [%.3e, %.3e], condition %.3e" % (lo, hi, cond)
 
 
-def active_rows(qp, x, y, equality, tolerance):
+def active_rows(qp, x, equality, tolerance):
     """Inequality rows at a bound at x (relative tolerance), by side: (-1 lower, +1 upper)."""
     ax = qp["A"] @ x
     at_lower = np.isfinite(qp["l"]) & (np.abs(ax - qp["l"]) <= tolerance * (1 + np.abs(qp["l"])))
@@ -147,7 +147,7 @@ def main():
     x_star = np.array(reference["x"], dtype=float)
     f_star = objective(qp, x_star)
     equality = qp["l"] == qp["u"]
-    side = active_rows(qp, x_star, None, equality, args.active_tolerance)
+    side = active_rows(qp, x_star, equality, args.active_tolerance)
     active = side != 0
 
     print("QP %s: n = %d, m = %d, %d equality rows, %d inequality rows"

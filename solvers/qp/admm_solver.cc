@@ -279,6 +279,7 @@ class AdmmRun {
   VectorXd q_, l_, u_;
   VectorXd d_, e_, d_inv_, e_inv_;
   double cost_scale_ = 1.0;
+  double p_max_ = 0.0;  // max |P̄ᵢⱼ| (scaled)
   std::vector<RowKind> kind_;
 
   // ADMM iterates (scaled) and buffers.
@@ -344,6 +345,8 @@ bool AdmmRun::Setup(std::string* error) {
   }
 
   Equilibrate();
+  p_max_ = 0.0;  // of the scaled P̄, for the flatness test of DualInfeasible
+  for (double v : p_.values) p_max_ = std::max(p_max_, std::abs(v));
   d_inv_ = d_.cwiseInverse();
   e_inv_ = e_.cwiseInverse();
   for (int i = 0; i < m_; ++i) {
@@ -699,14 +702,13 @@ bool AdmmRun::DualInfeasible() {
   MultiplySymmetricUpper(p_, delta_n_.data(), work_n_.data());
   // Also flat relative to the problem's own curvature (kFlatCurvature, qp_solver.h), in the
   // scaled problem: a small positive curvature passes the absolute test above.
-  double step_norm = 0.0, p_max = 0.0, curvature = 0.0;
+  double step_norm = 0.0, curvature = 0.0;
   for (int j = 0; j < n_; ++j) step_norm = std::max(step_norm, std::abs(delta_n_[j]));
-  for (double v : p_.values) p_max = std::max(p_max, std::abs(v));
   for (int j = 0; j < n_; ++j) {
     if (std::abs(d_inv_[j] * work_n_[j]) * cost_unscale > eps) return false;
     curvature = std::max(curvature, std::abs(work_n_[j]));
   }
-  if (curvature > kFlatCurvature * p_max * step_norm) return false;
+  if (curvature > kFlatCurvature * p_max_ * step_norm) return false;
   Multiply(a_, delta_n_.data(), work_m_.data());
   for (int i = 0; i < m_; ++i) {
     const double v = e_inv_[i] * work_m_[i];

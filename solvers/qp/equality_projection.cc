@@ -116,10 +116,11 @@ EqualityProjection ProjectOntoEqualityRows(const QpProblem& problem, Eigen::Vect
     if (is_equality[i]) continue;
     // Active at the bound the multiplier's sign names (its distance to it no more than the
     // equality residual would move it, or rounding).
-    const double tolerance = std::max(before, 1e-12 * (1.0 + std::abs((*y)[i] > 0 ? problem.u[i]
-                                                                              : problem.l[i])));
-    if (((*y)[i] > 0.0 && problem.u[i] - ax[i] <= tolerance) ||
-        ((*y)[i] < 0.0 && ax[i] - problem.l[i] <= tolerance)) {
+    const double multiplier = (*y)[i];
+    if (multiplier == 0.0) continue;
+    const double bound = multiplier > 0.0 ? problem.u[i] : problem.l[i];
+    const double inside = multiplier > 0.0 ? bound - ax[i] : ax[i] - bound;  // < 0: beyond it
+    if (inside <= std::max(before, 1e-12 * (1.0 + std::abs(bound)))) {
       rows.push_back(i);
       targets.push_back(0.0);
     }
@@ -127,12 +128,7 @@ EqualityProjection ProjectOntoEqualityRows(const QpProblem& problem, Eigen::Vect
   const int k = static_cast<int>(rows.size());
   // K = [P + μI, A_Sᵀ; A_S, −δI], upper triangle in CSC: column j < n holds P's column j
   // (upper part, with the diagonal), column n + s holds row rows[s] of A and −δ.
-  double p_max = 0.0;
-  for (int j = 0; j < problem.P.outerSize(); ++j) {
-    for (SparseMatrix::InnerIterator it(problem.P, j); it; ++it) {
-      if (it.row() == j) p_max = std::max(p_max, std::abs(it.value()));
-    }
-  }
+  const double p_max = n > 0 ? problem.P.diagonal().cwiseAbs().maxCoeff() : 0.0;
   const double mu = 1e-9 * std::max(1.0, p_max);
   // δ only makes the system quasi-definite; far below the Schur complement's scale
   // (~σ(A_S)²/‖P + μI‖), and removed by the refinement against δ = 0 below.
