@@ -13,6 +13,13 @@ endif()
 option(TRAJLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRAJLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAJLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TRAJLAB_PYTHON "Build the trajlab Python module (pybind11; not with TRAJLAB_SANITIZE)" ON)
+# The static libraries are linked into the Python extension module (bench/python/), a shared
+# object, so their code must be position independent; the sanitizer tree builds no module.
+if(TRAJLAB_PYTHON AND NOT TRAJLAB_SANITIZE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+option(TRAJLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 # Our own code builds warning-free; third-party headers come in through imported targets,
 # whose include directories CMake marks as SYSTEM, so their warnings stay silent.
@@ -22,51 +29,38 @@ if(TRAJLAB_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(TRAJLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRAJLAB_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---------------------------------------------------------------- dependencies
 # Debian 12 packages only (installed by scripts/install-deps.sh); see docs/building.md.
 find_package(PkgConfig REQUIRED)
-find_package(Threads REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp 0.7 REQUIRED)
-if(TARGET yaml-cpp::yaml-cpp)
-  set(TRAJLAB_YAML_TARGET yaml-cpp::yaml-cpp)
-else()
-  set(TRAJLAB_YAML_TARGET yaml-cpp)  # yaml-cpp 0.7 exports an un-namespaced target
-endif()
-find_package(nlohmann_json 3.11 REQUIRED)
+# The libraries' own dependencies: the same file is installed with the CMake package, whose
+# trajlabConfig.cmake finds them again for the exported targets (cmake/install.cmake).
+include(cmake/trajlabDependencies.cmake)
 find_package(CLI11 2.1 REQUIRED)
 
-# Two NLoptConfig.cmake files exist (C and C++); sort so the C++ one wins deterministically.
-set(CMAKE_FIND_PACKAGE_SORT_ORDER NATURAL)
-set(CMAKE_FIND_PACKAGE_SORT_DIRECTION DEC)
-find_package(NLopt 2.7 CONFIG REQUIRED)
-unset(CMAKE_FIND_PACKAGE_SORT_ORDER)
-unset(CMAKE_FIND_PACKAGE_SORT_DIRECTION)
-if(TARGET NLopt::nlopt_cxx)
-  set(TRAJLAB_NLOPT_TARGET NLopt::nlopt_cxx)
-else()
-  set(TRAJLAB_NLOPT_TARGET NLopt::nlopt)
-endif()
-
-# Ipopt 3.11 ships only a pkg-config file.
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
-
-# Ceres' config may itself define SuiteSparse:: targets, so find it first and guard ours.
-find_package(Ceres 2.1 REQUIRED)
-
-# SuiteSparse 5.12 has neither a CMake config nor .pc files: find each component by hand.
-find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-foreach(_ss IN ITEMS suitesparseconfig amd cholmod ldl umfpack)
-  string(TOUPPER "${_ss}" _SS)
-  find_library(SUITESPARSE_${_SS}_LIBRARY NAMES ${_ss} REQUIRED)
-  if(NOT TARGET SuiteSparse::${_SS})
-    add_library(SuiteSparse::${_SS} UNKNOWN IMPORTED)
-    set_target_properties(SuiteSparse::${_SS} PROPERTIES
-      IMPORTED_LOCATION "${SUITESPARSE_${_SS}_LIBRARY}"
-      INTERFACE_INCLUDE_DIRECTORIES "${SUITESPARSE_INCLUDE_DIR}")
+# MPI is optional: without it `trajlab bench --mpi` says so and exits 2 (docs/cluster.md).
+option(TRAJLAB_MPI "Build trajlab bench --mpi when MPI is found" ON)
+set(TRAJLAB_WITH_MPI OFF)
+if(TRAJLAB_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(TRAJLAB_WITH_MPI ON)
+    message(STATUS "trajlab: MPI ${MPI_CXX_VERSION} found: trajlab bench --mpi is built")
   endif()
-endforeach()
+endif()
+if(NOT TRAJLAB_WITH_MPI)
+  message(STATUS "trajlab: no MPI (libopenmpi-dev) or TRAJLAB_MPI=OFF: trajlab bench --mpi is "
+                 "not built")
+endif()
 
 if(TRAJLAB_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)
@@ -111,4 +105,11 @@ add_subdirectory(solvers)
 add_subdirectory(bench)
 if(TRAJLAB_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+# cmake --install: libraries, headers, the tool, configs, the Python package and the
+# exported CMake package trajlab (docs/building.md, docs/extending.md).
+include(cmake/install.cmake)
+if(TRAJLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,5 +1,29 @@
 # The trajlab command-line tool and the Google Benchmark programs.
 
+# trajlab_pipeline: the config-driven pipeline: config parsing and validation of every stage,
+# Pipeline::Prepare/Plan and the JSON/CSV writers of its results. The lowest layer of bench/
+# and the only library that composes the stage libraries (docs/architecture.md).
+add_library(trajlab_pipeline STATIC
+  pipeline/stage_options.cc
+  pipeline/pipeline_config.cc
+  pipeline/pipeline.cc
+  pipeline/plan_json.cc
+  pipeline/plan_report.cc
+)
+target_link_libraries(trajlab_pipeline PUBLIC trajlab_core trajlab_frontends trajlab_corridor
+                      trajlab_timealloc trajlab_formulations trajlab_timing trajlab_qp_registry
+                      nlohmann_json::nlohmann_json)
+
+# The QP benchmark and test problems (bench/problems/qp_problem_set.h): the bundled
+# Maros–Mészáros problems and the generated trajectory QPs, for qp-bench, qp_benchmark and the
+# QP test suites (which then need no command-line code).
+add_library(trajlab_qp_problems STATIC problems/qp_problem_set.cc)
+set_property(SOURCE problems/qp_problem_set.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             TRAJLAB_MAROS_DIR="${PROJECT_SOURCE_DIR}/tests/data/maros_meszaros")
+target_link_libraries(trajlab_qp_problems PUBLIC trajlab_qp
+                      PRIVATE trajlab_formulations trajlab_corridor trajlab_frontends
+                      trajlab_timealloc)
+
 # Subcommand implementations (no CLI11 here: see trajlab_main.cc).
 add_library(trajlab_commands STATIC
   commands/arg_parsing.cc
@@ -20,10 +44,7 @@ target_link_libraries(trajlab_commands PUBLIC trajlab_qp_registry)
 
 # `trajlab qp-bench` (issue 4): the qpbenchmark-style report docs/qp_benchmark.{md,csv}.
 target_sources(trajlab_commands PRIVATE commands/qp_bench_command.cc)
-set_property(SOURCE commands/qp_bench_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
-             TRAJLAB_MAROS_DIR="${PROJECT_SOURCE_DIR}/tests/data/maros_meszaros")
-target_link_libraries(trajlab_commands PUBLIC trajlab_qp_registry trajlab_formulations
-                      trajlab_corridor trajlab_frontends trajlab_timealloc)
+target_link_libraries(trajlab_commands PUBLIC trajlab_qp_registry trajlab_qp_problems)
 
 # `trajlab corridor` (issue 5).
 target_sources(trajlab_commands PRIVATE commands/corridor_command.cc)
@@ -63,8 +84,23 @@ add_library(trajlab_runner STATIC
   runner/statistics.cc
   runner/report.cc
   runner/run_filter.cc
+  runner/shard.cc
+  runner/sweep_manifest.cc
+  runner/run_executor.cc
   runner/sweep_runner.cc
+  runner/run_merge.cc
+  runner/trajectory_record.cc
+  runner/dashboard_aggregates.cc
+  runner/sweep_comparison.cc
+  runner/loaded_sweep.cc
+  runner/html_report.cc
 )
+# The dashboard's page script is compiled in (a generated header holding it as a string).
+file(READ runner/dashboard_page.js TRAJLAB_DASHBOARD_PAGE_JS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS runner/dashboard_page.js)
+configure_file(runner/dashboard_page_js.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/bench/runner/dashboard_page_js.h @ONLY)
+target_include_directories(trajlab_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # GCC 12 reports -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function state of the
 # NFA) when compiling with the sanitizer flags: a false positive, silenced for this file only.
 if(TRAJLAB_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -73,8 +109,31 @@ if(TRAJLAB_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_link_libraries(trajlab_runner PUBLIC trajlab_pipeline nlohmann_json::nlohmann_json
                       Threads::Threads)
-target_sources(trajlab_commands PRIVATE commands/bench_command.cc commands/report_command.cc)
+target_sources(trajlab_commands PRIVATE commands/bench_command.cc commands/report_command.cc
+               commands/merge_command.cc)
+# The dashboard's chart library (`report --html`): Plotly's cartesian bundle, installed from
+# npm at the version locked in scripts/dashboard-js/ by scripts/install-deps.sh, read when a
+# page is written.
+set(TRAJLAB_PLOTLY_JS
+    "/usr/local/share/trajlab/dashboard-js/node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js"
+    CACHE FILEPATH "Plotly's JavaScript bundle inlined into `trajlab report --html` pages")
+if(NOT EXISTS "${TRAJLAB_PLOTLY_JS}")
+  message(WARNING "TRAJLAB_PLOTLY_JS: no '${TRAJLAB_PLOTLY_JS}': `trajlab report --html` will "
+                  "fail until scripts/install-deps.sh has installed it")
+endif()
+set_property(SOURCE commands/report_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             TRAJLAB_PLOTLY_JS="${TRAJLAB_PLOTLY_JS}")
 target_link_libraries(trajlab_commands PUBLIC trajlab_runner)
+
+# `trajlab bench --mpi` (issue 18): only when CMake found MPI (top-level CMakeLists.txt).
+if(TRAJLAB_WITH_MPI)
+  add_library(trajlab_runner_mpi STATIC runner/mpi_world.cc runner/mpi_dispatch.cc
+              runner/mpi_sweep.cc)
+  target_link_libraries(trajlab_runner_mpi PUBLIC trajlab_runner MPI::MPI_CXX)
+  target_link_libraries(trajlab_commands PUBLIC trajlab_runner_mpi)
+  set_property(SOURCE commands/bench_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
+               TRAJLAB_WITH_MPI)
+endif()
 
 add_executable(trajlab trajlab_main.cc)
 target_link_libraries(trajlab PRIVATE trajlab_commands CLI11::CLI11)
@@ -91,7 +150,7 @@ if(TRAJLAB_BUILD_BENCHMARKS)
   add_executable(qp_benchmark qp_benchmark.cc)
   target_compile_definitions(qp_benchmark PRIVATE
     TRAJLAB_QPS_DIR="${PROJECT_SOURCE_DIR}/tests/data/maros_meszaros")
-  target_link_libraries(qp_benchmark PRIVATE trajlab_commands trajlab_formulations
+  target_link_libraries(qp_benchmark PRIVATE trajlab_qp_problems trajlab_formulations
                         trajlab_qp_backends trajlab_qp trajlab_core benchmark::benchmark)
 endif()
 
@@ -122,4 +181,17 @@ if(TRAJLAB_BUILD_BENCHMARKS)
   add_executable(pipeline_benchmark pipeline_benchmark.cc)
   target_compile_definitions(pipeline_benchmark PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(pipeline_benchmark PRIVATE trajlab_runner benchmark::benchmark)
+endif()
+
+# Rank 0's rows/s with stub workers, and prepare-per-rank against broadcast of a 2000 × 2000
+# map (issue 18, docs/cluster.md); run under mpirun.
+if(TRAJLAB_BUILD_BENCHMARKS AND TRAJLAB_WITH_MPI)
+  add_executable(mpi_feed_benchmark mpi_feed_benchmark.cc)
+  target_link_libraries(mpi_feed_benchmark PRIVATE trajlab_runner_mpi)
+endif()
+
+# The Python package (bench/python/, docs/python.md). Not in the sanitizer tree: an extension
+# module built with ASan cannot be loaded by an unsanitized interpreter.
+if(TRAJLAB_PYTHON AND NOT TRAJLAB_SANITIZE)
+  add_subdirectory(python)
 endif()

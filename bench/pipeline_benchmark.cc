@@ -30,7 +30,7 @@
 #include "bench/runner/query_sampler.h"
 #include "bench/runner/suite.h"
 #include "bench/runner/sweep_runner.h"
-#include "core/pipeline/pipeline.h"
+#include "bench/pipeline/pipeline.h"
 
 namespace trajlab {
 namespace {

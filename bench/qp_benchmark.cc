@@ -2,7 +2,7 @@
 // on, as in qp_test) and a minimum-snap QP with inequality rows, the size of the issue's
 // target (100 segments, 2-D, degree 7: 1600 variables) solved to 1e-4: the project's
 // bezier_corridor QP and a monomial min-snap stand-in with sampled box rows
-// (MinSnapWithInequalitiesQp, bench/commands/qp_bench_command.h), and ipopt on the same two.
+// (MinSnapWithInequalitiesQp, bench/problems/qp_problem_set.h), and ipopt on the same two.
 //
 //   build/bench/qp_benchmark --benchmark_min_time=0.2
 //
@@ -15,7 +15,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench/commands/qp_bench_command.h"
+#include "bench/problems/qp_problem_set.h"
 #include "solvers/formulation/bezier_corridor.h"
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/ipm_solver.h"

@@ -13,6 +13,7 @@
 #include "bench/commands/bench_command.h"
 #include "bench/commands/config_command.h"
 #include "bench/commands/corridor_command.h"
+#include "bench/commands/merge_command.h"
 #include "bench/commands/minsnap_command.h"
 #include "bench/commands/plan_command.h"
 #include "bench/commands/qp_bench_command.h"
@@ -21,11 +22,13 @@
 #include "bench/commands/reproduce_command.h"
 #include "bench/commands/search_command.h"
 #include "bench/commands/timealloc_command.h"
+#include "bench/commands/exit_codes.h"
 #include "core/build_info.h"
+#include "frontends/search/search_registry.h"
+#include "solvers/qp/qp_registry.h"
+#include "timealloc/time_allocator_registry.h"
 
 namespace {
-
-constexpr int kExitBadInput = 2;
 
 void AddTimeallocCommand(CLI::App& app, int* exit_code) {
   static trajlab::TimeallocArgs args;
@@ -34,8 +37,7 @@ void AddTimeallocCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--waypoints", args.waypoints, "Waypoints \"x0,y0;x1,y1;...\" in metres")
       ->required();
   cmd->add_option("--type", args.type,
-                  "Allocation type (uniform, equal, trapezoidal, cosine, ramp_per_segment, "
-                  "nfabian, refine)")
+                  "Allocation type (" + trajlab::TimeAllocatorRegistry().NameList() + ")")
       ->required();
   cmd->add_option("--v-max", args.v_max, "Maximum speed, m/s")->required();
   cmd->add_option("--a-max", args.a_max, "Maximum acceleration, m/s^2")->required();
@@ -57,7 +59,7 @@ void AddSearchCommands(CLI::App& app, int* exit_code) {
                   "Start X,Y: metres for ROS maps, cell column,row for MovingAI maps")
       ->required();
   cmd->add_option("--goal", search.goal, "Goal X,Y (same units as --start)")->required();
-  cmd->add_option("--search", search.search, "Path search: astar, dijkstra, jps, theta_star")
+  cmd->add_option("--search", search.search, "Path search: " + trajlab::PathSearchRegistry().NameList())
       ->capture_default_str();
   cmd->add_option("--simplify", search.simplifier, "Path simplifier: line_of_sight, none")
       ->capture_default_str();
@@ -73,7 +75,7 @@ void AddSearchCommands(CLI::App& app, int* exit_code) {
       "scen", "Run a MovingAI scenario file and compare path lengths with the reference");
   sc->add_option("--map", scen.map_path, "MovingAI .map file")->required();
   sc->add_option("--scen", scen.scen_path, "MovingAI .scen file")->required();
-  sc->add_option("--search", scen.search, "Path search: astar, dijkstra, jps, theta_star")
+  sc->add_option("--search", scen.search, "Path search: " + trajlab::PathSearchRegistry().NameList())
       ->required();
   sc->add_option("--max", scen.max, "Run only the first N scenarios (0 = all)");
   sc->add_option("--json", scen.json_path, "Write one record per scenario to this JSON file");
@@ -102,7 +104,7 @@ void AddQpCommand(CLI::App& app, int* exit_code) {
   CLI::Option* json =
       cmd->add_option("--problem", args.problem_file, "QP in trajlab's JSON format");
   qps->excludes(json);
-  cmd->add_option("--backend", args.backend, "QP backend (see docs/qp.md)")->required();
+  cmd->add_option("--backend", args.backend, "QP backend: " + trajlab::QpSolverRegistry().NameList() + " (docs/qp.md)")->required();
   cmd->add_option("--eps-abs", args.eps_abs, "Absolute tolerance")->capture_default_str();
   cmd->add_option("--eps-rel", args.eps_rel, "Relative tolerance")->capture_default_str();
   cmd->add_option("--max-iter", args.max_iter, "Iteration limit")->capture_default_str();
@@ -116,7 +118,7 @@ void AddQpBenchCommand(CLI::App& app, int* exit_code) {
       "qp-bench", "Compare the QP backends on Maros-Meszaros and trajectory QPs (docs/qp_benchmark.md)");
   cmd->add_option("--out", args.out, "Output prefix: writes PREFIX.md and PREFIX.csv")
       ->capture_default_str();
-  cmd->add_option("--backends", args.backends, "Backends, comma-separated (default: all)")
+  cmd->add_option("--backends", args.backends, "Backends, comma-separated (default: all of " + trajlab::QpSolverRegistry().NameList() + ")")
       ->delimiter(',');
   cmd->add_option("--eps", args.eps, "eps_abs = eps_rel of every solve")->capture_default_str();
   cmd->add_option("--time-limit", args.time_limit, "Seconds per solve")->capture_default_str();
@@ -209,19 +211,43 @@ void AddBenchCommands(CLI::App& app, int* exit_code) {
   cmd->add_option("--jobs", bench.jobs, "Worker threads")->capture_default_str();
   cmd->add_flag("--resume", bench.resume, "Skip the runs already recorded in DIR/runs.jsonl");
   cmd->add_option("--filter", bench.filter, "Only run ids matching this regex (variant/map/qK/rR)");
+  cmd->add_option("--shard", bench.shard,
+                  "Only shard K of N (K/N, 1-based; by a hash of the run id; docs/cluster.md)");
+  cmd->add_flag("--mpi", bench.mpi,
+                trajlab::BenchHasMpi()
+                    ? "One sweep over the ranks of mpirun: rank 0 hands out runs, writes rows"
+                    : "One sweep over the ranks of mpirun (not in this build: no MPI found)");
   cmd->add_flag("--no-progress", bench.no_progress, "No progress on stderr");
+  cmd->add_flag("--save-trajectories", bench.save_trajectories,
+                "Also write DIR/trajectories.jsonl (path, corridor, sampled trajectory per run)");
+  cmd->add_option("--html", bench.html, "Also write the dashboard page (see `report --html`)");
   cmd->callback([exit_code] {
     bench.redraw = isatty(fileno(stderr)) != 0;
     *exit_code = trajlab::RunBenchCommand(bench, std::cout, std::cerr);
   });
 
   static trajlab::ReportArgs report;
-  CLI::App* rc = app.add_subcommand("report", "Write DIR/summary.md and summary.csv from DIR/runs.jsonl");
+  CLI::App* rc = app.add_subcommand(
+      "report", "Write DIR/summary.md and summary.csv from DIR/runs.jsonl; --html: the dashboard");
   rc->add_option("dir", report.dir, "Folder holding runs.jsonl")->required();
+  rc->add_option("compare", report.compare_dirs,
+                 "More sweep folders: summarised too, and compared with DIR on the --html page");
+  rc->add_option("--html", report.html, "Write the dashboard of the folders to this HTML file");
+  rc->add_option("--drill-down", report.drill_down,
+                 "Instances (map, query) whose saved trajectories the page embeds")
+      ->capture_default_str();
   rc->add_option("--time-shift", report.time_shift_ms,
                  "Shift of the shifted geometric mean of times, ms")
       ->capture_default_str();
   rc->callback([exit_code] { *exit_code = trajlab::RunReportCommand(report, std::cout, std::cerr); });
+
+  static trajlab::MergeArgs merge;
+  CLI::App* mc = app.add_subcommand(
+      "merge", "Merge the rows of a suite's shards: each run once, conflicts refused, missing listed");
+  mc->add_option("dirs", merge.inputs, "Sweep folders (runs.jsonl + sweep.json)")->required();
+  mc->add_option("--out", merge.out_dir, "Output folder (runs.jsonl, sweep.json, summary)")
+      ->required();
+  mc->callback([exit_code] { *exit_code = trajlab::RunMergeCommand(merge, std::cout, std::cerr); });
 }
 
 }  // namespace
@@ -255,7 +281,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and the usage hint
-    return kExitBadInput;
+    return trajlab::kExitBadInput;
   }
   return exit_code;
 }

@@ -27,6 +27,7 @@ target_link_libraries(trajlab_core PRIVATE ${TRAJLAB_YAML_TARGET})
 # Exact distance field, robot-footprint inflation and the seeded home generator.
 target_sources(trajlab_core PRIVATE
   distance_field.cc
+  footprint_clearance.cc
   inflation.cc
   home_generator.cc
 )
@@ -55,18 +56,9 @@ target_sources(trajlab_core PRIVATE
 # The paper's smoothness figures: steep turns of a path, smooth turns of a trajectory.
 target_sources(trajlab_core PRIVATE turn_metrics.cc)
 
+# Safety corridors as data (paper §2.3): the chain of free boxes that frontends generate and
+# the bezier_corridor formulation consumes, so neither stage includes the other.
+target_sources(trajlab_core PRIVATE corridor.cc)
+
 # Verification of produced trajectories: exact (Bernstein hulls) and sampled checks (issue 5).
 target_sources(trajlab_core PRIVATE trajectory_verification.cc)
-
-# trajlab_pipeline: the config-driven pipeline (issue 7): config parsing and validation of
-# every stage, Pipeline::Prepare/Plan and the JSON/CSV writers of its results. The only core
-# library that depends on the stage libraries (frontends, timealloc, solvers).
-add_library(trajlab_pipeline STATIC
-  pipeline/stage_options.cc
-  pipeline/pipeline_config.cc
-  pipeline/pipeline.cc
-  pipeline/plan_json.cc
-)
-target_link_libraries(trajlab_pipeline PUBLIC trajlab_core trajlab_frontends trajlab_corridor
-                      trajlab_timealloc trajlab_formulations trajlab_qp_registry
-                      nlohmann_json::nlohmann_json)

@@ -25,9 +25,30 @@ Eigen::Vector2d GridMap::CellCenter(const Cell& c) const {
   return origin_ + resolution_ * Eigen::Vector2d(c.x + 0.5, c.y + 0.5);
 }
 
+namespace {
+
+// Far outside any map (sizes are at most 65 536 cells a side) yet safe to add 1 to.
+constexpr double kFarCell = 1073741824.0;  // 2^30
+
+}  // namespace
+
 Cell GridMap::WorldToCell(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d q = (p - origin_) / resolution_;
-  return Cell{static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y()))};
+  int index[2];
+  for (int axis = 0; axis < 2; ++axis) {
+    // The quotient can be off by one in either direction next to a border (e.g.
+    // (5.7 + 12.5) / 0.05 floors to 363 while Border(364) = 5.699999999999999 <= 5.7), so
+    // the floor is corrected against Border itself.
+    double q = std::floor((p[axis] - origin_[axis]) / resolution_);
+    if (!(q > -kFarCell)) q = -kFarCell;  // NaN too
+    if (q > kFarCell) q = kFarCell;
+    std::int64_t c = static_cast<std::int64_t>(q);
+    if (q > -kFarCell && q < kFarCell) {
+      if (p[axis] < Border(axis, c)) --c;
+      else if (p[axis] >= Border(axis, c + 1)) ++c;
+    }
+    index[axis] = static_cast<int>(c);
+  }
+  return Cell{index[0], index[1]};
 }
 
 bool GridMap::ContainsWorld(const Eigen::Vector2d& p) const {
@@ -35,7 +56,7 @@ bool GridMap::ContainsWorld(const Eigen::Vector2d& p) const {
 }
 
 Eigen::Vector2d GridMap::MaxCorner() const {
-  return origin_ + resolution_ * Eigen::Vector2d(width_, height_);
+  return Eigen::Vector2d(Border(0, width_), Border(1, height_));
 }
 
 std::size_t GridMap::Count(Occupancy value) const {

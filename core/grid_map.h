@@ -57,8 +57,17 @@ class GridMap {
 
   const std::vector<Occupancy>& cells() const { return cells_; }
 
-  // World <-> cell. CellCenter is the centre of the cell; WorldToCell floors, so a point on
-  // a cell border belongs to the cell above/right of it. WorldToCell does not check bounds.
+  // World coordinate of cell border `index` along `axis` (0 = x, 1 = y): origin + index·r.
+  // The one formula for cell edges: WorldToCell, WorldBox and every box edge use it, so a
+  // point and the world box of its cell agree exactly (no tolerance: 1.9 m is compared with
+  // the border as computed, not with its decimal value).
+  double Border(int axis, std::int64_t index) const {
+    return origin_[axis] + static_cast<double>(index) * resolution_;
+  }
+  // World <-> cell. CellCenter is the centre of the cell. WorldToCell returns the cell c with
+  // Border(c) <= p < Border(c + 1) on each axis, so a point on a border belongs to the cell
+  // above/right of it. It does not check bounds; coordinates beyond ±2^30 cells (or NaN)
+  // are clamped to ±2^30, which is outside every map.
   Eigen::Vector2d CellCenter(const Cell& c) const;
   Cell WorldToCell(const Eigen::Vector2d& p) const;
   bool ContainsWorld(const Eigen::Vector2d& p) const;

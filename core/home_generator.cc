@@ -290,7 +290,7 @@ HomeGeneratorResult HomeBuilder::Run() {
     result.message = "home generator: " + why;
     return result;
   }
-  inflated_ = InflateObstacles(map_, options_.robot_radius_m);
+  inflated_ = InflateObstacles(map_, options_.robot_radius_m, InflationCriterion::kCellCentres);
   free_cells_ = map_.Count(Occupancy::kFree);
   inflated_free_cells_ = inflated_.Count(Occupancy::kFree);
   if (!FreeSpaceConnected()) {

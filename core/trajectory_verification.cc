@@ -56,6 +56,12 @@ double AxisDistanceOutside(const AxisAlignedBox& box, const Eigen::Ref<const Eig
   return out;
 }
 
+// How far footprint distances are measured: a little beyond ρ, so that the reported value
+// says by how much the disc clears the nearest square without scanning the whole map.
+double FootprintSearchRadius(const FootprintClearance& footprint, double radius_m) {
+  return radius_m + 2.0 * footprint.map().resolution();
+}
+
 template <class Value>
 void Observe(LimitCheck* check, const Value& value, double time, int segment) {
   const double axis = value.cwiseAbs().maxCoeff();
@@ -140,7 +146,9 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
   Coefficients acceleration(D, columns);
   Vector p(D), v(D), a(D);
   if (report->has_field) sampled.min_clearance_point = Eigen::VectorXd::Zero(D);
-  const bool need_position = report->has_boxes || report->has_field;
+  const bool need_position = report->has_boxes || report->has_field || report->has_footprint;
+  const double footprint_cap =
+      report->has_footprint ? FootprintSearchRadius(*input.footprint, input.footprint_radius_m) : 0.0;
   // Horner on the first `count` columns at τ.
   auto horner = [D](const Coefficients& c, int count, double tau, Vector* out) {
     for (int d = 0; d < D; ++d) {
@@ -219,6 +227,16 @@ void SampleTrajectory(const PolynomialTrajectory& trajectory,
                                       bound.speed_norm));
         }
       }
+      if (report->has_footprint) {
+        // 1-Lipschitz in the position.
+        const double distance =
+            input.footprint->Distance(Eigen::Vector2d(p[0], p[1]), footprint_cap);
+        if (distance < sampled.footprint_clearance_m) {
+          sampled.footprint_clearance_m = distance;
+          sampled.footprint_clearance_time_s = t;
+        }
+        due = std::min(due, NextDue(t, distance - sampled.footprint_clearance_m, bound.speed_norm));
+      }
     }
   }
 }
@@ -280,6 +298,10 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
     }
   }
   if (input.field != nullptr && D != 2) return fail("clearance needs a 2-D trajectory");
+  if (input.footprint != nullptr && D != 2) return fail("the footprint needs a 2-D trajectory");
+  if (!(input.footprint_radius_m >= 0.0) || !std::isfinite(input.footprint_radius_m)) {
+    return fail("the footprint radius must be a finite number >= 0");
+  }
   for (const Eigen::MatrixXd* state : {&input.start_state, &input.end_state}) {
     if (state->size() != 0 && state->rows() != D) {
       os << "a boundary state has " << state->rows() << " rows for a " << D
@@ -289,6 +311,8 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
   }
   report.has_boxes = !input.boxes.empty();
   report.has_field = input.field != nullptr;
+  report.has_footprint = input.footprint != nullptr;
+  report.footprint_radius_m = input.footprint_radius_m;
   const double v_max = input.limits.v_max > 0.0 ? input.limits.v_max : 0.0;
   const double a_max = input.limits.a_max > 0.0 ? input.limits.a_max : 0.0;
 
@@ -310,6 +334,16 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
           exact.corridor_violation_m = std::max(exact.corridor_violation_m, out);
           exact.corridor_worst_segment = j;
         }
+      }
+    }
+    if (report.has_footprint && D == 2 && points.cols() > 0) {
+      // The curve lies in the convex hull of its control points, inside their bounding box.
+      const double distance = input.footprint->Distance(
+          points.rowwise().minCoeff(), points.rowwise().maxCoeff(),
+          FootprintSearchRadius(*input.footprint, input.footprint_radius_m));
+      if (distance < exact.footprint_clearance_m) {
+        exact.footprint_clearance_m = distance;
+        exact.footprint_worst_segment = j;
       }
     }
     Hodograph(points, T, 1, &velocity_points);
@@ -386,6 +420,20 @@ bool PassesVerification(const TrajectoryVerificationReport& report,
          << " × the per-axis limit";
       return fail();
     }
+  }
+  const double footprint_floor = report.footprint_radius_m - tolerances.footprint_m;
+  if (report.has_footprint && exact.footprint_clearance_m < footprint_floor) {
+    os << "the control points of segment " << exact.footprint_worst_segment << " come within "
+       << exact.footprint_clearance_m << " m of a blocked cell (robot radius "
+       << report.footprint_radius_m << " m)";
+    return fail();
+  }
+  if (report.has_footprint && report.sampled.samples > 0 &&
+      report.sampled.footprint_clearance_m < footprint_floor) {
+    os << "the robot's disc comes within " << report.sampled.footprint_clearance_m
+       << " m of a blocked cell at t = " << report.sampled.footprint_clearance_time_s
+       << " s (robot radius " << report.footprint_radius_m << " m)";
+    return fail();
   }
   if (report.has_field && report.sampled.samples > 0 &&
       report.sampled.min_clearance_m < tolerances.min_clearance_m) {

@@ -9,6 +9,10 @@
 //    the per-axis and Euclidean ‖v‖ and ‖a‖, the distance outside the segment's own box and
 //    outside the union of all boxes, and the clearance on a distance field (meant to be that
 //    of the ORIGINAL map, not the robot-inflated one; negative = collision).
+//  - Footprint (with a FootprintClearance): the exact distance from each segment's
+//    position control points' bounding rectangle (which holds their convex hull, hence the
+//    curve) to the blocked cell squares, and the same distance of every sample; the robot's
+//    disc of radius ρ is safe when both are >= ρ.
 //  - Continuity: the jump of derivatives 0..continuity_order at every joint.
 //  - Boundary: the error of p^(r)(0) and p^(r)(T) against given states.
 //
@@ -25,6 +29,7 @@
 #include "core/bezier.h"
 #include "core/bezier_trajectory.h"
 #include "core/distance_field.h"
+#include "core/footprint_clearance.h"
 #include "core/kinematic_limits.h"
 #include "core/polynomial_trajectory.h"
 #include "core/status.h"
@@ -44,6 +49,8 @@ struct TrajectoryVerificationInput {
   KinematicLimits limits;            // v_max / a_max > 0 give ratios; 0 = not checked
   std::vector<AxisAlignedBox> boxes;  // empty, or one per segment (segment j in box j)
   const DistanceField* field = nullptr;  // 2-D only; the map to measure clearance on
+  const FootprintClearance* footprint = nullptr;  // 2-D only; the robot disc's obstacles
+  double footprint_radius_m = 0.0;                // ρ >= 0 of that disc
   Eigen::MatrixXd start_state;       // empty or D×(b+1): column r = p^(r)(0), r = 0..b
   Eigen::MatrixXd end_state;         // empty or D×(b+1): column r = p^(r)(T)
 };
@@ -71,6 +78,10 @@ struct ExactChecks {
   int corridor_worst_segment = -1;
   LimitCheck velocity;      // from the control points of the velocity hodograph
   LimitCheck acceleration;  // from those of the acceleration hodograph
+  // min over segments of the distance from the bounding rectangle of its position control
+  // points to the blocked squares, metres (capped at ρ + 2 cells; +∞ without a footprint).
+  double footprint_clearance_m = std::numeric_limits<double>::infinity();
+  int footprint_worst_segment = -1;
 };
 
 struct SampledChecks {
@@ -86,6 +97,9 @@ struct SampledChecks {
   double min_clearance_m = std::numeric_limits<double>::infinity();
   double min_clearance_time_s = 0.0;
   Eigen::VectorXd min_clearance_point;     // where (empty without a field)
+  // min over samples of the distance to the blocked squares (capped like the exact one).
+  double footprint_clearance_m = std::numeric_limits<double>::infinity();
+  double footprint_clearance_time_s = 0.0;
   // Every figure above is the extremum over ALL `samples`, but a sample is only evaluated
   // where some figure can change (Lipschitz bounds from the hodographs' convex hulls; see
   // SampleTrajectory in trajectory_verification.cc): the counts of evaluated samples and of
@@ -99,6 +113,8 @@ struct TrajectoryVerificationReport {
   std::string message;                    // why not
   bool has_boxes = false;
   bool has_field = false;
+  bool has_footprint = false;
+  double footprint_radius_m = 0.0;
   ExactChecks exact;
   SampledChecks sampled;
   ContinuityReport continuity;   // full table (see polynomial_trajectory.h)
@@ -113,6 +129,9 @@ struct VerificationTolerances {
   double corridor_m = 1e-5;        // exact corridor violation, metres
   double limit_relative = 1e-4;    // exact per-axis limit violation, multiples of the limit
   double min_clearance_m = 0.0;    // sampled clearance must be ≥ this (when a field is given)
+  // Exact and sampled footprint distances must be ≥ ρ − this (with a footprint): the control
+  // points may leave their boxes by corridor_m, so the default is the same.
+  double footprint_m = 1e-5;
   double continuity = 1e-6;        // max jump of every order, real-time units
   double boundary = 1e-6;          // start / end errors of every order
 };

@@ -2,7 +2,6 @@
 
 # trajlab_corridor: safety corridors of free boxes along a dense path (paper §2.3, Fig. 2).
 add_library(trajlab_corridor STATIC
-  corridor/corridor.cc
   corridor/corridor_generator.cc
   corridor/box_inflation.cc
   corridor/corridor_registry.cc

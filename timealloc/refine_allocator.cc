@@ -296,4 +296,31 @@ void RefineAllocator::DoAllocate(const Eigen::Ref<const Eigen::MatrixXd>& waypoi
   result->message = message.str();
 }
 
+RefineAllocatorOptions ReadRefineAllocatorOptions(ConfigReader& r) {
+  RefineAllocatorOptions o;
+  std::vector<std::string> initial_types;
+  for (const std::string& name : TimeAllocatorRegistry().Names()) {
+    if (name != "refine") initial_types.push_back(name);
+  }
+  o.initial = r.Choice("initial", o.initial, initial_types, "type of the initial guess");
+  o.time_weight = r.Number("time_weight", o.time_weight, NumberRange::NonNegative(),
+                           "cost/s", "ρ: price of one second of total duration");
+  o.max_evaluations = r.Integer("max_evaluations", o.max_evaluations, 1, 1000000,
+                                "budget of trajectory-cost evaluations");
+  o.min_fraction = r.Number("min_fraction", o.min_fraction, {0.0, 1.0, true, true}, "",
+                            "lower box on T_j / T⁰_j");
+  o.max_fraction = r.Number("max_fraction", o.max_fraction, {1.0, INFINITY, true, true}, "",
+                            "upper box on T_j / T⁰_j");
+  o.algorithm = r.Choice("algorithm", o.algorithm, RefineAllocator::AlgorithmNames(),
+                         "NLopt method (bobyqa, cobyla: derivative-free; mma, lbfgs: "
+                         "finite-difference gradients)");
+  o.relative_tolerance = r.Number("relative_tolerance", o.relative_tolerance,
+                                  NumberRange::Positive(), "",
+                                  "stop when a step changes every scaled duration by less");
+  o.fd_step = r.Number("fd_step", o.fd_step, {0.0, 0.1, true, false}, "",
+                       "finite-difference step on the scaled durations");
+  r.RequireValid(o);
+  return o;
+}
+
 }  // namespace trajlab

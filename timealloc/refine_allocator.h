@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config/config_reader.h"
 #include "timealloc/time_allocator.h"
 
 namespace trajlab {
@@ -38,11 +39,15 @@ struct RefineAllocatorOptions : TimeAllocatorOptions {
   bool IsValid(std::string* why) const;
 };
 
+// The `timealloc[refine]` keys, validated (its factor is the stage's `factor`).
+RefineAllocatorOptions ReadRefineAllocatorOptions(ConfigReader& reader);
+
 class RefineAllocator final : public TimeAllocatorWithOptions<RefineAllocatorOptions> {
  public:
   using TimeAllocatorWithOptions<RefineAllocatorOptions>::TimeAllocatorWithOptions;
   std::string name() const override { return "refine"; }
   bool needs_trajectory_cost() const override { return true; }
+  double time_weight() const override { return options().time_weight; }
 
   // The algorithm names accepted in Options::algorithm.
   static std::vector<std::string> AlgorithmNames();

@@ -64,6 +64,9 @@ class TimeAllocator {
 
   // Types that optimise over a trajectory cost (refine) need one before Allocate().
   virtual bool needs_trajectory_cost() const { return false; }
+  // ρ: the price of one second of total duration that such a type adds to the trajectory
+  // cost it minimises (0 for the others).
+  virtual double time_weight() const { return 0.0; }
   void set_trajectory_cost(TrajectoryCost cost) { trajectory_cost_ = std::move(cost); }
   const TrajectoryCost& trajectory_cost() const { return trajectory_cost_; }
 

@@ -14,22 +14,26 @@ namespace trajlab {
 namespace {
 
 template <typename Type>
-std::unique_ptr<TimeAllocator> Make() {
+std::unique_ptr<TimeAllocator> Make(ConfigReader&) {
   return std::make_unique<Type>();
 }
 
 }  // namespace
 
-const Registry<TimeAllocator>& TimeAllocatorRegistry() {
-  static const Registry<TimeAllocator> registry(
+Registry<TimeAllocator>& TimeAllocatorRegistry() {
+  static Registry<TimeAllocator> registry(
       "time allocation", {
-                             {"uniform", &Make<UniformAllocator>},
-                             {"equal", &Make<EqualAllocator>},
-                             {"trapezoidal", &Make<TrapezoidalAllocator>},
-                             {"cosine", &Make<CosineAllocator>},
-                             {"ramp_per_segment", &Make<RampPerSegmentAllocator>},
-                             {"nfabian", &Make<NfabianAllocator>},
-                             {"refine", &Make<RefineAllocator>},
+                             {"uniform", "constant speed, time proportional to length (Fig. 3a)", &Make<UniformAllocator>},
+                             {"equal", "the same duration for every segment", &Make<EqualAllocator>},
+                             {"trapezoidal", "trapezoidal velocity profile along the path (Fig. 3b)", &Make<TrapezoidalAllocator>},
+                             {"cosine", "1 - cos acceleration ramp (eq. 11)", &Make<CosineAllocator>},
+                             {"ramp_per_segment", "rest-to-rest ramp on every segment", &Make<RampPerSegmentAllocator>},
+                             {"nfabian", "length/speed heuristic with extra time at the ends", &Make<NfabianAllocator>},
+                             {"refine", "durations refined by NLopt on the trajectory cost",
+                              [](ConfigReader& r) -> std::unique_ptr<TimeAllocator> {
+                                return std::make_unique<RefineAllocator>(
+                                    ReadRefineAllocatorOptions(r));
+                              }},
                          });
   return registry;
 }

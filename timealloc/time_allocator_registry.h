@@ -8,6 +8,6 @@
 namespace trajlab {
 
 // Factories build each type with its default Options (factor 1).
-const Registry<TimeAllocator>& TimeAllocatorRegistry();
+Registry<TimeAllocator>& TimeAllocatorRegistry();
 
 }  // namespace trajlab

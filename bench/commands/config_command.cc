@@ -3,15 +3,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/commands/exit_codes.h"
 #include "core/config/config_value.h"
-#include "core/pipeline/pipeline_config.h"
+#include "bench/pipeline/pipeline_config.h"
 
 namespace trajlab {
 namespace {
-
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 
 bool ReadFile(const std::string& path, std::string* text) {
   std::ifstream file(path, std::ios::binary);
@@ -104,7 +101,7 @@ int RunConfigCheckCommand(const ConfigCheckArgs& args, std::ostream& out, std::o
     const PipelineConfig c = LoadPipelineConfig(args.config);
     out << args.config << ": ok: " << c.name << ": search " << c.search.type << ", simplify "
         << c.simplify.type << ", corridor " << c.corridor.type << ", timealloc "
-        << c.timealloc.type << ", formulation " << ToString(c.formulation.type) << ", qp "
+        << c.timealloc.type << ", formulation " << c.formulation.type << ", timeopt " << c.timeopt.type << ", qp "
         << c.qp.type << "\n";
     return kExitSuccess;
   } catch (const ConfigError& e) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/commands/arg_parsing.h"
+#include "bench/commands/exit_codes.h"
 #include "core/inflation.h"
 #include "core/map_io/load_map.h"
 #include "core/status.h"
@@ -16,10 +17,6 @@
 
 namespace trajlab {
 namespace {
-
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 
 nlohmann::json ToJson(const CorridorArgs& args, const Eigen::Vector2d& start,
                       const Eigen::Vector2d& goal, const SearchResult& path,

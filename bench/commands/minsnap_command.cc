@@ -8,19 +8,18 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/commands/arg_parsing.h"
+#include "bench/commands/exit_codes.h"
 #include "core/overshoot.h"
 #include "core/polynomial_trajectory.h"
 #include "core/status.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/formulation/min_snap_banded.h"
 #include "solvers/qp/kkt_solver.h"
+#include "solvers/qp/qp_report.h"
 
 namespace trajlab {
 namespace {
 
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 constexpr int kMaxOrder = 8;
 
 nlohmann::json Rows(const Eigen::MatrixXd& m) {  // one JSON array per matrix row
@@ -97,12 +96,8 @@ int RunMinsnapCommand(const MinsnapArgs& args, std::ostream& out, std::ostream& 
     status = solution.status;
     message = solution.message;
     trajectory = solution.trajectory;
-    std::ostringstream os;
-    os << "QP: kkt " << ToString(solution.qp.status) << ", " << solution.qp.x.size()
-       << " variables, " << solution.qp.y.size() << " equality rows, r_p = "
-       << solution.qp.residuals.primal << ", r_d = " << solution.qp.residuals.dual << ", "
-       << solution.total_time_s * 1e3 << " ms";
-    solver_line = os.str();
+    solver_line = "QP: " + BriefReport(solution.qp) + " (" + std::to_string(solution.qp.x.size()) +
+                  " variables, " + std::to_string(solution.qp.y.size()) + " equality rows)";
   } else {
     status = SolveMinSnapBanded(input, &trajectory, &message);
     solver_line = "banded solve: " + std::string(ToString(status));

@@ -11,25 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/commands/arg_parsing.h"
+#include "bench/commands/exit_codes.h"
 #include "core/build_info.h"
 #include "core/map_io/load_map.h"
-#include "core/pipeline/pipeline.h"
-#include "core/pipeline/plan_json.h"
+#include "bench/pipeline/pipeline.h"
+#include "bench/pipeline/plan_json.h"
+#include "bench/pipeline/plan_report.h"
 #include "solvers/qp/qp_json.h"
 
 namespace trajlab {
 namespace {
-
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
-
-std::string Number(double value, int precision = 4) {
-  if (std::isnan(value)) return "n/a";
-  std::ostringstream os;
-  os << std::setprecision(precision) << value;
-  return os.str();
-}
 
 std::string Millis(double seconds) {
   char text[32];
@@ -46,39 +37,7 @@ void PrintReport(const PlanArgs& args, const PipelineConfig& config, const Prepa
   out << "prepare: " << Millis(prepared.time_s) << " (distance field "
       << Millis(prepared.field_time_s) << ", inflation by " << config.robot.radius << " m "
       << Millis(prepared.inflate_time_s) << ")\n";
-  for (const StageRecord& s : r.stages) {
-    out << "  " << std::left << std::setw(13) << s.stage << std::setw(17)
-        << (s.type.empty() ? "-" : s.type) << std::setw(16)
-        << (s.ran ? ToString(s.status) : "not run") << std::right << std::setw(12)
-        << (s.ran ? Millis(s.time_s) : "") << (s.message.empty() ? "" : "  " + s.message)
-        << "\n";
-  }
-  out << "total: " << Millis(r.total_time_s) << "\n";
-  const PlanMetrics& m = r.metrics;
-  if (r.has_trajectory) {
-    static const char* const kOrderNames[] = {"position", "velocity", "acceleration", "jerk",
-                                              "snap"};
-    const char* order = m.cost_order >= 0 && m.cost_order <= 4 ? kOrderNames[m.cost_order] : "?";
-    out << "cost: " << Number(m.cost, 6) << " (∫‖p^(" << m.cost_order << ")‖² dt, " << order
-        << "); snap energy " << Number(m.snap_energy) << ", jerk energy "
-        << Number(m.jerk_energy) << "; duration " << Number(m.duration_s) << " s, length "
-        << Number(m.length_m) << " m, " << m.segments << " segments\n";
-    out << "violations: corridor " << Number(m.corridor_violation_m, 3)
-        << " m (exact), v/v_max " << Number(m.velocity_axis_ratio_exact) << " per axis (exact), "
-        << Number(m.velocity_norm_ratio) << " Euclidean; a/a_max "
-        << Number(m.acceleration_axis_ratio_exact) << " per axis (exact), "
-        << Number(m.acceleration_norm_ratio) << " Euclidean; min clearance "
-        << Number(m.min_clearance_m) << " m; continuity jump " << Number(m.continuity_max_jump, 3)
-        << "; boundary error " << Number(m.boundary_error, 3) << "\n";
-    out << "shape: " << m.steep_turns << " steep turns (path), " << m.smooth_turns
-        << " smooth turns (trajectory), overshoot " << Number(m.overshoot_m) << " m\n";
-    if (r.qp.tries > 0) {
-      out << "qp: " << r.qp.tries << " time-scaling retries (durations × "
-          << Number(r.qp.time_scale) << ")\n";
-    }
-  }
-  out << "status: " << ToString(r.status)
-      << (r.failed_stage.empty() ? "" : " (stage " + r.failed_stage + ")") << "\n";
+  out << FullReport(r);
 }
 
 bool WriteText(const std::filesystem::path& path, const std::string& text, std::ostream& err) {
@@ -120,9 +79,23 @@ bool WriteOutputs(const PlanArgs& args, const PipelineConfig& config, const Prep
   if (!write("metrics.json", metrics.dump(2) + "\n")) return false;
   if (r.stage("search").ran && !write("path.json", PathToJson(r).dump(2) + "\n")) return false;
   if (!write("corridor.json", CorridorToJson(r).dump(2) + "\n")) return false;
-  if (r.has_trajectory) {
+  // A failed plan's trajectory (e.g. an iteration-limited QP's) may break its limits or leave
+  // its corridor: it is never written, and one left by an earlier run is removed, so that no
+  // reader of DIR can take it for a planned trajectory.
+  const bool planned = r.has_trajectory() && r.status == Status::kSuccess;
+  if (!planned) {
+    for (const char* name : {"trajectory.json", "trajectory.csv"}) {
+      std::error_code ignored;
+      std::filesystem::remove(dir / name, ignored);
+    }
+    if (r.has_trajectory()) {
+      out << "note: no trajectory.json / trajectory.csv written: the plan failed at stage '"
+          << r.failed_stage << "'\n";
+    }
+  }
+  if (planned) {
     const nlohmann::json trajectory =
-        TrajectoryToJson(r.trajectory, r.has_bezier ? &r.bezier : nullptr);
+        TrajectoryToJson(r.trajectory, r.control_points.empty() ? nullptr : &r.control_points);
     if (!write("trajectory.json", trajectory.dump(2) + "\n")) return false;
     // At most kMaxCsvRows rows, whatever the duration (absurd limits give absurd durations).
     constexpr double kMaxCsvRows = 1e6;
@@ -168,6 +141,7 @@ int RunPlanCommand(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   }
   LoadMapOptions map_options;
   map_options.ros.keep_unknown = true;  // the config's map.unknown decides (Prepare)
+  map_options.ros.max_cells = config.map.max_cells;
   const ReadResult<GridMap> loaded = LoadMap(args.map, map_options);
   if (!loaded.ok()) {
     err << "plan: --map: " << loaded.message << "\n";
@@ -183,10 +157,8 @@ int RunPlanCommand(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   if (!args.export_qp.empty()) {
     QpProblem problem;
     if (!pipeline.BuildFinalQp(result, &problem, &error)) {
+      // A plan that failed before its QP is reported as that failure below.
       err << "plan: --export-qp: nothing written: " << error << "\n";
-      // Asking for the QP of a formulation that has none is bad input; a plan that failed
-      // before its QP is reported as that failure below.
-      if (config.formulation.type != FormulationType::kBezierCorridor) return kExitBadInput;
     } else {
       problem.name = "plan " + config.name + " " + args.map + " " + args.start + " -> " + args.goal;
       if (!WriteQpProblemJson(problem, args.export_qp, &error)) {

@@ -2,22 +2,20 @@
 
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "bench/commands/exit_codes.h"
 #include "solvers/qp/qp_json.h"
 #include "solvers/qp/qp_registry.h"
+#include "solvers/qp/qp_report.h"
 #include "solvers/qp/qps_reader.h"
 
 namespace trajlab {
 
 namespace {
 
-constexpr int kExitSolved = 0;
-constexpr int kExitNotSolved = 1;
-constexpr int kExitBadInput = 2;
 
 // Same encoding of non-finite numbers as the problem format: strings "inf", "-inf", "nan".
 nlohmann::json Number(double v) {
@@ -78,15 +76,7 @@ int RunQpCommand(const QpArgs& args, std::ostream& out, std::ostream& err) {
 
   out << "problem:    " << (problem.name.empty() ? "(unnamed)" : problem.name) << " (n = "
       << problem.num_variables() << ", m = " << problem.num_constraints() << ")\n"
-      << "backend:    " << solution.backend << "\n"
-      << "status:     " << ToString(solution.status) << "\n";
-  if (!solution.message.empty()) out << "message:    " << solution.message << "\n";
-  out << std::setprecision(10) << "objective:  " << solution.objective << "\n"
-      << std::setprecision(3) << "r_p:        " << solution.residuals.primal << "\n"
-      << "r_d:        " << solution.residuals.dual << "\n"
-      << "gap:        " << solution.residuals.gap << "\n"
-      << "iterations: " << solution.iterations << "\n"
-      << std::setprecision(4) << "time:       " << solution.solve_time_s * 1e3 << " ms\n";
+      << FullReport(solution);
 
   if (!args.json_path.empty()) {
     nlohmann::json report;
@@ -114,7 +104,7 @@ int RunQpCommand(const QpArgs& args, std::ostream& out, std::ostream& err) {
       return kExitBadInput;
     }
   }
-  return solution.status == Status::kSuccess ? kExitSolved : kExitNotSolved;
+  return solution.status == Status::kSuccess ? kExitSuccess : kExitFailed;
 }
 
 }  // namespace trajlab

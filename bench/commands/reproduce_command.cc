@@ -7,6 +7,8 @@
 
 #include <sys/wait.h>
 
+#include "bench/commands/exit_codes.h"
+#include "bench/pipeline/plan_report.h"
 #include "bench/reproduce/figure_data.h"
 #include "bench/reproduce/paper_reproduction.h"
 #include "bench/reproduce/reproduction_config.h"
@@ -20,10 +22,6 @@ namespace trajlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 
 constexpr const char* kConfigPath = "configs/paper/reproduction.yaml";
 constexpr const char* kPlotScriptPath = "bench/reproduce/plot_paper_figures.py";
@@ -129,9 +127,10 @@ int RunReproduceCommand(const ReproduceArgs& args, std::ostream& out, std::ostre
     }
     out << run.generated.home.obstacles.size() << " obstacles, seed " << run.config.home.seed
         << ", start (" << run.query.start.x() << ", " << run.query.start.y() << "), goal ("
-        << run.query.goal.x() << ", " << run.query.goal.y() << "); bezier "
-        << ToString(run.planner.status) << ", uniform " << ToString(run.uniform.status)
-        << ", min_snap " << ToString(run.min_snap.status) << "\n";
+        << run.query.goal.x() << ", " << run.query.goal.y() << ")\n"
+        << "    bezier:   " << BriefReport(run.planner) << "\n"
+        << "    uniform:  " << BriefReport(run.uniform) << "\n"
+        << "    min_snap: " << BriefReport(run.min_snap) << "\n";
   }
   std::vector<std::string> written;
   std::string message;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/commands/arg_parsing.h"
+#include "bench/commands/exit_codes.h"
 #include "core/inflation.h"
 #include "core/stopwatch.h"
 #include "core/map_io/load_map.h"
@@ -20,9 +21,6 @@ namespace trajlab {
 
 namespace {
 
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 constexpr double kScenarioTolerance = 1e-5;  // relative; the .scen files print ~6 digits
 
 nlohmann::json CellJson(const Cell& c) { return nlohmann::json::array({c.x, c.y}); }

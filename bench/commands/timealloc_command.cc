@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/commands/arg_parsing.h"
+#include "bench/commands/exit_codes.h"
 #include "core/kinematic_limits.h"
 #include "core/status.h"
 #include "timealloc/time_allocator_registry.h"
@@ -14,10 +15,6 @@
 
 namespace trajlab {
 namespace {
-
-constexpr int kExitSuccess = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 
 nlohmann::json ToJson(const TimeallocArgs& args, const Eigen::Matrix2Xd& waypoints,
                       const VelocityProfileSamples& samples) {

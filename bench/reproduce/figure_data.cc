@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "core/build_info.h"
-#include "core/pipeline/plan_json.h"
-#include "core/pipeline/stage_options.h"
+#include "bench/pipeline/plan_json.h"
+#include "bench/pipeline/stage_options.h"
 #include "timealloc/velocity_profile_samples.h"
 
 namespace trajlab {
@@ -242,11 +242,13 @@ bool WriteReproductionData(const PaperReproduction& r, const std::string& out_di
           {"bezier", &run.planner}, {"uniform", &run.uniform}, {"min_snap", &run.min_snap}};
       for (const auto& [name, result] : runs) {
         if (!put(dir + "metrics_" + name + ".json", dump(PlanResultToJson(*result)))) return false;
-        if (!result->has_trajectory) continue;
+        if (!result->has_trajectory()) continue;
         std::ostringstream csv;
         WriteTrajectoryCsv(result->trajectory, r.config.trajectory_spacing_s, csv);
         const nlohmann::json segments =
-            TrajectoryToJson(result->trajectory, result->has_bezier ? &result->bezier : nullptr);
+            TrajectoryToJson(result->trajectory, result->control_points.empty()
+                                                          ? nullptr
+                                                          : &result->control_points);
         if (!put(dir + "trajectory_" + name + ".csv", csv.str()) ||
             !put(dir + "trajectory_" + name + ".json", dump(segments))) {
           return false;

@@ -49,7 +49,7 @@ void Track(bool active, bool was_active, double t, double value, const Eigen::Ve
   }
 }
 
-bool Produced(const PlanResult& r) { return r.has_trajectory; }
+bool Produced(const PlanResult& r) { return r.has_trajectory(); }
 
 }  // namespace
 
@@ -131,11 +131,11 @@ PaperReproduction RunPaperReproduction(const ReproductionConfig& config) {
       run.min_snap = min_snap.Plan(run.prepared, run.query.start, run.query.goal);
       const std::vector<Eigen::AlignedBox2d>& boxes = run.planner.corridor.corridor.boxes;
       const double radius = config.planner.robot.radius;
-      if (Produced(run.min_snap) && run.planner.has_corridor) {
+      if (Produced(run.min_snap) && run.planner.has_corridor()) {
         run.min_snap_excursion = MeasureExcursion(run.min_snap.trajectory, run.prepared, boxes,
                                                   radius, config.corridor_exit_tolerance_m);
       }
-      if (Produced(run.planner) && run.planner.has_corridor) {
+      if (Produced(run.planner) && run.planner.has_corridor()) {
         run.bezier_excursion = MeasureExcursion(run.planner.trajectory, run.prepared, boxes,
                                                 radius, config.corridor_exit_tolerance_m);
       }
@@ -151,7 +151,7 @@ PaperReproduction RunPaperReproduction(const ReproductionConfig& config) {
       if (!Produced(run.planner)) missing += " planner (" + run.planner.message + ")";
       if (!Produced(run.uniform)) missing += " uniform (" + run.uniform.message + ")";
       if (!Produced(run.min_snap)) missing += " min_snap (" + run.min_snap.message + ")";
-      if (!run.planner.has_corridor) missing += " planner corridor";
+      if (!run.planner.has_corridor()) missing += " planner corridor";
       run.status = missing.empty() ? Status::kSuccess : Status::kSolverError;
       run.message = missing.empty() ? "" : "no trajectory from" + missing;
     }

@@ -21,7 +21,7 @@
 
 #include "bench/reproduce/reproduction_config.h"
 #include "core/home_generator.h"
-#include "core/pipeline/pipeline.h"
+#include "bench/pipeline/pipeline.h"
 #include "core/status.h"
 
 namespace trajlab {

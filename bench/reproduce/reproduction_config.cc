@@ -122,11 +122,11 @@ ReproductionConfig LoadReproductionConfig(const std::string& path) {
   config.min_snap = LoadPipelineConfig(Resolve(path, RequiredScalar(root, "min_snap")->scalar()));
 
   // The variants are meaningful only as changes of one thing each.
-  if (config.planner.formulation.type != FormulationType::kBezierCorridor ||
-      config.uniform.formulation.type != FormulationType::kBezierCorridor) {
+  if (config.planner.formulation.type != "bezier_corridor" ||
+      config.uniform.formulation.type != "bezier_corridor") {
     Fail(root.location(), "`planner` and `uniform` must use formulation bezier_corridor");
   }
-  if (config.min_snap.formulation.type != FormulationType::kMinSnap) {
+  if (config.min_snap.formulation.type != "min_snap") {
     Fail(root.location(), "`min_snap` must use formulation min_snap");
   }
 

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/home_generator.h"
-#include "core/pipeline/pipeline_config.h"
+#include "bench/pipeline/pipeline_config.h"
 
 namespace trajlab {
 

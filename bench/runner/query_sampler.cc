@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "bench/runner/text_hash.h"
 #include "core/inflation.h"
 #include "core/split_mix64.h"
 
@@ -88,12 +89,7 @@ bool DrawRandom(const SuiteMap& entry, const GridMap& map, std::vector<SuiteQuer
 }  // namespace
 
 std::uint64_t QuerySeed(std::uint64_t seed, const std::string& map_name) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bit
-  for (unsigned char c : map_name) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return seed ^ hash;
+  return seed ^ Fnv1a64(map_name);
 }
 
 bool MakeSuiteQueries(const SuiteMap& entry, const GridMap& map, const HomeEnvironment& home,

@@ -8,29 +8,14 @@
 #include <set>
 #include <sstream>
 
-#include "bench/runner/runs_file.h"
 #include "bench/runner/statistics.h"
-#include "core/pipeline/pipeline.h"
+#include "bench/pipeline/pipeline.h"
 
 namespace trajlab {
 namespace {
 
 using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The number at a dotted path of a row ("metrics.snap_energy"); NaN when absent or null.
-double Number(const json& row, const std::string& path) {
-  const json* node = &row;
-  std::size_t begin = 0;
-  while (begin <= path.size()) {
-    const std::size_t dot = std::min(path.find('.', begin), path.size());
-    const std::string key = path.substr(begin, dot - begin);
-    if (!node->is_object() || !node->contains(key)) return kNaN;
-    node = &(*node)[key];
-    begin = dot + 1;
-  }
-  return node->is_number() ? node->get<double>() : kNaN;
-}
 
 // row[key], or null when absent (operator[] on a const json must not see a missing key).
 const json& Child(const json& node, const std::string& key) {
@@ -83,8 +68,22 @@ std::string CsvNumber(double value) {
   return text;
 }
 
-// Distinct values of a meta key, in order of appearance.
-std::string MetaValues(const std::vector<json>& rows, const std::string& key) {
+}  // namespace
+
+double RowNumber(const json& row, const std::string& path) {
+  const json* node = &row;
+  std::size_t begin = 0;
+  while (begin <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', begin), path.size());
+    const std::string key = path.substr(begin, dot - begin);
+    if (!node->is_object() || !node->contains(key)) return kNaN;
+    node = &(*node)[key];
+    begin = dot + 1;
+  }
+  return node->is_number() ? node->get<double>() : kNaN;
+}
+
+std::string DistinctMetaValues(const std::vector<json>& rows, const std::string& key) {
   std::vector<std::string> seen;
   for (const json& row : rows) {
     const json& v = Child(Child(row, "meta"), key);
@@ -97,7 +96,24 @@ std::string MetaValues(const std::vector<json>& rows, const std::string& key) {
   return out.empty() ? "unknown" : out;
 }
 
-}  // namespace
+std::pair<std::string, std::string> RunDateRange(const std::vector<json>& rows) {
+  std::string first = "unknown", last = "unknown";
+  for (const json& row : rows) {
+    const std::string date = Text(Child(row, "meta"), "date");
+    if (date.empty()) continue;
+    if (first == "unknown" || date < first) first = date;
+    if (last == "unknown" || date > last) last = date;
+  }
+  return {first, last};
+}
+
+std::string SuiteNames(const std::vector<json>& rows) {
+  std::set<std::string> suites;
+  for (const json& row : rows) suites.insert(Text(row, "suite"));
+  std::string names;
+  for (const std::string& s : suites) names += (names.empty() ? "" : ", ") + s;
+  return names;
+}
 
 bool ReportOptions::IsValid(std::string* why) const {
   if (!(time_shift_s > 0.0) || !std::isfinite(time_shift_s)) {
@@ -155,20 +171,20 @@ std::vector<VariantSummary> SummariseRuns(const std::vector<json>& rows,
       }
       // Violations: every run with a trajectory (a failing verification shows by how much).
       for (const auto& [key, how] : ViolationFigures()) {
-        worst[key].push_back(Number(*row, "metrics." + key));
+        worst[key].push_back(RowNumber(*row, "metrics." + key));
       }
-      worst["qp_primal_residual"].push_back(Number(*row, "qp.primal_residual"));
-      worst["qp_dual_residual"].push_back(Number(*row, "qp.dual_residual"));
+      worst["qp_primal_residual"].push_back(RowNumber(*row, "qp.primal_residual"));
+      worst["qp_dual_residual"].push_back(RowNumber(*row, "qp.dual_residual"));
       if (!success) continue;
       ++s.successes;
       for (const std::string& stage : stages) {
-        stage_times[stage].push_back(stage == "total" ? Number(*row, "total_time_s")
-                                                      : Number(*row, "stages." + stage + ".time_s"));
+        stage_times[stage].push_back(stage == "total" ? RowNumber(*row, "total_time_s")
+                                                      : RowNumber(*row, "stages." + stage + ".time_s"));
       }
-      for (const auto& [path, name] : CostFigures()) figures[name].push_back(Number(*row, path));
+      for (const auto& [path, name] : CostFigures()) figures[name].push_back(RowNumber(*row, path));
       const std::string instance = Text(Child(*row, "map"), "name") + "/q" +
                                    Child(Child(*row, "query"), "index").dump();
-      instance_cost[instance].emplace(variant, Number(*row, "metrics.snap_energy"));
+      instance_cost[instance].emplace(variant, RowNumber(*row, "metrics.snap_energy"));
     }
     for (const std::string& stage : stages) {
       s.times[stage] = {Median(stage_times[stage]),
@@ -219,26 +235,17 @@ std::string SummaryMarkdown(const std::vector<json>& rows,
                             const std::vector<VariantSummary>& summaries,
                             const ReportOptions& options) {
   std::ostringstream md;
-  std::set<std::string> suites;
-  for (const json& row : rows) suites.insert(Text(row, "suite"));
-  std::string suite_names;
-  for (const std::string& s : suites) suite_names += (suite_names.empty() ? "" : ", ") + s;
-  std::string first_date = "unknown", last_date = "unknown";
-  for (const json& row : rows) {
-    const std::string date = Text(Child(row, "meta"), "date");
-    if (date.empty()) continue;
-    if (first_date == "unknown" || date < first_date) first_date = date;
-    if (last_date == "unknown" || date > last_date) last_date = date;
-  }
+  const std::string suite_names = SuiteNames(rows);
+  const auto [first_date, last_date] = RunDateRange(rows);
   md << "# Benchmark summary: " << suite_names << "\n\n"
      << "| | |\n| --- | --- |\n"
-     << "| trajlab | " << MetaValues(rows, "trajlab_version") << " (git "
-     << MetaValues(rows, "git_hash") << ") |\n"
-     << "| build | " << MetaValues(rows, "compiler") << ", " << MetaValues(rows, "build_type")
-     << (MetaValues(rows, "sanitized") == "true" ? ", asan+ubsan" : "") << " |\n"
-     << "| CPU | " << MetaValues(rows, "cpu_model") << " ("
-     << MetaValues(rows, "hardware_threads") << " hardware threads) |\n"
-     << "| host | " << MetaValues(rows, "hostname") << " |\n"
+     << "| trajlab | " << DistinctMetaValues(rows, "trajlab_version") << " (git "
+     << DistinctMetaValues(rows, "git_hash") << ") |\n"
+     << "| build | " << DistinctMetaValues(rows, "compiler") << ", " << DistinctMetaValues(rows, "build_type")
+     << (DistinctMetaValues(rows, "sanitized") == "true" ? ", asan+ubsan" : "") << " |\n"
+     << "| CPU | " << DistinctMetaValues(rows, "cpu_model") << " ("
+     << DistinctMetaValues(rows, "hardware_threads") << " hardware threads) |\n"
+     << "| host | " << DistinctMetaValues(rows, "hostname") << " |\n"
      << "| runs ended | " << first_date << " to " << last_date << " |\n"
      << "| rows | " << rows.size() << " |\n\n";
   md << "Times are wall-clock (steady clock), in ms, over the **successful** runs: median and "
@@ -346,19 +353,18 @@ std::string SummaryCsv(const std::vector<VariantSummary>& summaries) {
   return csv.str();
 }
 
-bool WriteReport(const std::string& dir, const ReportOptions& options,
-                 std::vector<VariantSummary>* summaries, std::string* message) {
+bool WriteReport(const std::string& dir, const std::vector<json>& rows,
+                 const ReportOptions& options, std::vector<VariantSummary>* summaries,
+                 std::string* message) {
   if (!options.IsValid(message)) return false;
   const std::filesystem::path folder(dir);
-  RecordedRuns runs;
-  if (!ReadRunsFile((folder / "runs.jsonl").string(), &runs, message)) return false;
-  if (runs.rows.empty()) {
+  if (rows.empty()) {
     *message = "no runs in '" + (folder / "runs.jsonl").string() + "'";
     return false;
   }
-  std::vector<VariantSummary> computed = SummariseRuns(runs.rows, options);
+  std::vector<VariantSummary> computed = SummariseRuns(rows, options);
   const std::pair<const char*, std::string> files[] = {
-      {"summary.md", SummaryMarkdown(runs.rows, computed, options)},
+      {"summary.md", SummaryMarkdown(rows, computed, options)},
       {"summary.csv", SummaryCsv(computed)}};
   for (const auto& [name, text] : files) {
     std::ofstream out(folder / name, std::ios::binary | std::ios::trunc);

@@ -64,13 +64,27 @@ std::string SummaryMarkdown(const std::vector<nlohmann::json>& rows,
                             const ReportOptions& options);
 std::string SummaryCsv(const std::vector<VariantSummary>& summaries);
 
-// Reads dir/runs.jsonl and writes dir/summary.md and dir/summary.csv. False with a message
-// when the runs cannot be read, hold no row, or the files cannot be written.
-bool WriteReport(const std::string& dir, const ReportOptions& options,
-                 std::vector<VariantSummary>* summaries, std::string* message);
+// Writes dir/summary.md and dir/summary.csv of `rows` (dir's runs.jsonl, read by LoadSweep,
+// loaded_sweep.h). False with a message when there is no row or a file cannot be written.
+bool WriteReport(const std::string& dir, const std::vector<nlohmann::json>& rows,
+                 const ReportOptions& options, std::vector<VariantSummary>* summaries,
+                 std::string* message);
 
 // The worst-violation figures in report order: {metrics key, how "worst" is taken}.
 // "max" for excesses, "min" for min_clearance_m.
 const std::vector<std::pair<std::string, std::string>>& ViolationFigures();
+
+// The number at a dotted path of a row ("metrics.snap_energy"); NaN when absent or not a number.
+double RowNumber(const nlohmann::json& row, const std::string& dotted_path);
+
+// The distinct values of meta.<key> over the rows, in order of appearance, "; "-separated
+// ("unknown" when no row has it).
+std::string DistinctMetaValues(const std::vector<nlohmann::json>& rows, const std::string& key);
+
+// The earliest and latest meta.date of the rows ("unknown" when none has one).
+std::pair<std::string, std::string> RunDateRange(const std::vector<nlohmann::json>& rows);
+
+// The distinct suite names of the rows, sorted, ", "-separated.
+std::string SuiteNames(const std::vector<nlohmann::json>& rows);
 
 }  // namespace trajlab

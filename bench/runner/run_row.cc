@@ -2,7 +2,7 @@
 
 #include "bench/runner/machine_info.h"
 #include "core/build_info.h"
-#include "core/pipeline/plan_json.h"
+#include "bench/pipeline/plan_json.h"
 
 namespace trajlab {
 namespace {
@@ -17,6 +17,11 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 }
 
 }  // namespace
+
+int RowSchemaVersion(const nlohmann::json& row) {
+  const auto it = row.find("schema_version");
+  return it != row.end() && it->is_number_integer() ? it->get<int>() : 1;
+}
 
 std::string RunId(const std::string& variant, const std::string& map, int query, int repeat) {
   return variant + "/" + map + "/q" + std::to_string(query) + "/r" + std::to_string(repeat);
@@ -35,6 +40,7 @@ nlohmann::json RunMetadataJson() {
 nlohmann::json MakeRunRow(const RunIdentity& id, const PlanResult& result) {
   nlohmann::json row;
   row["run_id"] = RunId(id.variant, id.map, id.query, id.repeat);
+  row["schema_version"] = kRunSchemaVersion;
   row["suite"] = id.suite;
   row["variant"] = id.variant;
   row["config"] = {{"name", id.config_name}, {"file", id.config_file}, {"overrides", id.overrides}};
@@ -50,6 +56,7 @@ nlohmann::json MakeRunRow(const RunIdentity& id, const PlanResult& result) {
   row["repeat"] = id.repeat;
   nlohmann::json meta = RunMetadataJson();
   meta["date"] = UtcTimestamp();
+  meta["rank"] = id.rank < 0 ? nlohmann::json(nullptr) : nlohmann::json(id.rank);
   row["meta"] = meta;
   const nlohmann::json plan = PlanResultToJson(result);
   for (auto it = plan.begin(); it != plan.end(); ++it) row[it.key()] = it.value();
@@ -72,6 +79,11 @@ PlanResult UnplannedResult(const PipelineConfig& config, const Eigen::Vector2d& 
 bool IsTimingKey(const std::string& key) {
   return key == "total_time_s" || key == "qp.solve_time_s" || key == "map.prepare_time_s" ||
          key == "meta.date" || (key.rfind("stages.", 0) == 0 && EndsWith(key, ".time_s"));
+}
+
+bool IsPlacementKey(const std::string& key) {
+  return key == "meta.rank" || key == "meta.hostname" || key == "meta.cpu_model" ||
+         key == "meta.hardware_threads";
 }
 
 }  // namespace trajlab

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "core/pipeline/pipeline.h"
+#include "bench/pipeline/pipeline.h"
 
 namespace trajlab {
 
@@ -31,7 +31,14 @@ struct RunIdentity {
   std::string query_kind;        // "pair", "across_home", "random"
   std::int64_t query_seed = -1;  // random.seed, -1 for other kinds
   int repeat = 0;
+  int rank = -1;                 // MPI rank that ran it (meta.rank), -1 outside --mpi (null)
 };
+
+// The version of the row schema MakeRunRow writes, in every row as `schema_version`. Rows
+// without the key are version 1 (the schema before the key existed, otherwise the same).
+// Readers skip rows of a version newer than this one, naming them.
+inline constexpr int kRunSchemaVersion = 2;
+int RowSchemaVersion(const nlohmann::json& row);
 
 // "<variant>/<map>/q<query>/r<repeat>": unique in a suite (names contain no '/').
 std::string RunId(const std::string& variant, const std::string& map, int query, int repeat);
@@ -39,7 +46,7 @@ std::string RunId(const std::string& variant, const std::string& map, int query,
 // The build (core/build_info) and machine (machine_info) metadata, without the date.
 nlohmann::json RunMetadataJson();
 
-// The row: run_id, identity fields, meta (RunMetadataJson + date), then every key of
+// The row: run_id, schema_version, identity fields, meta (RunMetadataJson + date), then every key of
 // PlanResultToJson(result).
 nlohmann::json MakeRunRow(const RunIdentity& identity, const PlanResult& result);
 
@@ -52,5 +59,10 @@ PlanResult UnplannedResult(const PipelineConfig& config, const Eigen::Vector2d& 
 // True for the keys (FlattenJson form) that measure wall-clock time or the date: the fields
 // that legitimately differ between two runs of the same suite with the same seeds.
 bool IsTimingKey(const std::string& flat_key);
+
+// True for the keys (FlattenJson form) that say where a run ran: meta.rank, meta.hostname,
+// meta.cpu_model, meta.hardware_threads. They differ between the ranks or shards of one
+// sweep on a cluster; the results do not.
+bool IsPlacementKey(const std::string& flat_key);
 
 }  // namespace trajlab

@@ -91,8 +91,10 @@ bool RunsWriter::Open(const std::string& path, bool append, std::string* message
   return true;
 }
 
-bool RunsWriter::Append(const nlohmann::json& row) {
-  const std::string line = RowToLine(row) + "\n";
+bool RunsWriter::Append(const nlohmann::json& row) { return AppendLine(RowToLine(row)); }
+
+bool RunsWriter::AppendLine(const std::string& row_line) {
+  const std::string line = row_line + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   if (file_ == nullptr) return false;
   const bool written = std::fwrite(line.data(), 1, line.size(), file_) == line.size();

@@ -42,6 +42,8 @@ class RunsWriter {
   bool Open(const std::string& path, bool append, std::string* message);
   // False when the write failed (disk full, ...); the row is then not recorded.
   bool Append(const nlohmann::json& row);
+  // The same for a row already serialised by RowToLine (no newline).
+  bool AppendLine(const std::string& line);
 
  private:
   std::mutex mutex_;

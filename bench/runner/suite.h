@@ -31,7 +31,7 @@
 #include "core/config/config_value.h"
 #include "core/grid_map.h"
 #include "core/home_generator.h"
-#include "core/pipeline/pipeline_config.h"
+#include "bench/pipeline/pipeline_config.h"
 
 namespace trajlab {
 

@@ -1,20 +1,11 @@
 #include "bench/runner/sweep_runner.h"
 
 #include <filesystem>
-#include <map>
-#include <memory>
 #include <mutex>
-#include <tuple>
-#include <vector>
 
 #include "bench/runner/progress.h"
-#include "bench/runner/query_sampler.h"
-#include "bench/runner/run_filter.h"
-#include "bench/runner/run_row.h"
-#include "bench/runner/runs_file.h"
 #include "bench/runner/thread_pool.h"
-#include "core/pipeline/pipeline.h"
-#include "core/pipeline/stage_options.h"
+#include "bench/runner/trajectory_record.h"
 #include "core/stopwatch.h"
 
 namespace trajlab {
@@ -22,26 +13,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct LoadedMap {
-  GridMap map;
-  std::vector<SuiteQuery> queries;
-};
-
-struct Task {
-  int variant = 0;
-  int map = 0;
-  int query = 0;
-  int repeat = 0;
-  int prepared = 0;  // index into the prepared maps
-};
-
-// What a prepared map depends on: the map and the two config keys Prepare() reads.
-using PrepareKey = std::tuple<int, int, double>;  // map, map.unknown, robot.radius
-
 SweepResult Failure(SweepResult result, const std::string& message) {
   result.status = Status::kInvalidInput;
   result.message = message;
   return result;
+}
+
+std::string Describe(const SweepManifest& m) {
+  return "shard " + m.shard.ToString() + " of suite '" + m.suite + "' (fingerprint " +
+         m.fingerprint + ")";
 }
 
 }  // namespace
@@ -58,6 +38,73 @@ bool SweepOptions::IsValid(std::string* why) const {
   return true;
 }
 
+bool OpenSweepOutput(const SweepOptions& options, const SweepManifest& manifest,
+                     std::ostream& log, std::string* runs_path, RecordedRuns* recorded,
+                     std::string* message) {
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) {
+    *message = "cannot create '" + options.out_dir + "': " + ec.message();
+    return false;
+  }
+  *runs_path = (fs::path(options.out_dir) / kRunsFileName).string();
+  *recorded = RecordedRuns();
+  if (options.resume) {
+    SweepManifest before;
+    bool found = false;
+    if (!ReadSweepManifest(options.out_dir, &before, &found, message)) return false;
+    if (found && (!before.SameSuite(manifest) || !(before.shard == manifest.shard))) {
+      *message = "cannot resume '" + options.out_dir + "': it holds " + Describe(before) +
+                 ", this sweep is " + Describe(manifest);
+      return false;
+    }
+    bool cut = false;
+    if (!RepairRunsFileTail(*runs_path, &cut, message)) return false;
+    if (cut) log << "bench: removed a partial last line from " << *runs_path << "\n";
+    if (!ReadRunsFile(*runs_path, recorded, message)) return false;
+    if (recorded->bad_lines > 0) {
+      log << "bench: " << recorded->bad_lines << " unreadable line(s) in " << *runs_path
+          << " ignored (their runs are done again)\n";
+    }
+  } else if (fs::exists(*runs_path, ec) && fs::file_size(*runs_path, ec) > 0) {
+    *message = *runs_path +
+               " already holds runs: pass --resume to continue it, or choose another --out";
+    return false;
+  }
+  return WriteSweepManifest(options.out_dir, manifest, message);
+}
+
+std::vector<std::size_t> SelectRuns(const std::vector<SweepTask>& tasks,
+                                    const std::set<std::string>& recorded,
+                                    const RunFilter& filter, const ShardSpec& shard,
+                                    SweepResult* result) {
+  std::vector<std::size_t> todo;
+  result->total = static_cast<int>(tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const std::string& id = tasks[i].run_id;
+    if (!InShard(id, shard)) {
+      ++result->other_shards;
+    } else if (recorded.count(id) != 0) {
+      ++result->already_recorded;
+    } else if (!filter.Accepts(id)) {
+      ++result->filtered_out;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  return todo;
+}
+
+bool LoadExecutor(const Suite& suite, const SweepManifest& manifest, int rank,
+                  RunExecutor* executor, std::string* message) {
+  if (!executor->Load(suite, rank, message)) return false;
+  const std::vector<SweepTask>& tasks = executor->tasks();
+  bool same = tasks.size() == manifest.run_ids.size();
+  for (std::size_t i = 0; same && i < tasks.size(); ++i) same = tasks[i].run_id == manifest.run_ids[i];
+  if (!same) *message = "internal error: the suite's runs differ from its manifest's run ids";
+  return same;
+}
+
 SweepResult RunSweep(const Suite& suite, const SweepOptions& options, std::ostream& log) {
   const Stopwatch wall;
   SweepResult result;
@@ -66,140 +113,44 @@ SweepResult RunSweep(const Suite& suite, const SweepOptions& options, std::ostre
   RunFilter filter;
   if (!filter.Compile(options.filter, &why)) return Failure(result, why);
 
-  // ---- output file
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) return Failure(result, "cannot create '" + options.out_dir + "': " + ec.message());
-  result.runs_path = (fs::path(options.out_dir) / kRunsFileName).string();
+  const SweepManifest manifest = MakeSweepManifest(suite, options.shard);
   RecordedRuns recorded;
-  if (options.resume) {
-    bool cut = false;
-    if (!RepairRunsFileTail(result.runs_path, &cut, &why)) return Failure(result, why);
-    if (cut) log << "bench: removed a partial last line from " << result.runs_path << "\n";
-    if (!ReadRunsFile(result.runs_path, &recorded, &why)) return Failure(result, why);
-    if (recorded.bad_lines > 0) {
-      log << "bench: " << recorded.bad_lines << " unreadable line(s) in " << result.runs_path
-          << " ignored (their runs are done again)\n";
-    }
-  } else if (fs::exists(result.runs_path, ec) && fs::file_size(result.runs_path, ec) > 0) {
-    return Failure(result, result.runs_path +
-                               " already holds runs: pass --resume to continue it, or choose "
-                               "another --out");
+  if (!OpenSweepOutput(options, manifest, log, &result.runs_path, &recorded, &why)) {
+    return Failure(result, why);
   }
-
-  // ---- maps and their queries (once per map, for every variant)
-  std::vector<LoadedMap> maps(suite.maps.size());
-  for (std::size_t m = 0; m < suite.maps.size(); ++m) {
-    HomeEnvironment home;
-    if (!BuildSuiteMap(suite.maps[m], &maps[m].map, &home, &why) ||
-        !MakeSuiteQueries(suite.maps[m], maps[m].map, home, &maps[m].queries, &why)) {
-      return Failure(result, why);
-    }
-  }
-
-  // ---- the runs still to do, and the prepared maps they need
-  std::vector<Task> tasks;
-  std::map<PrepareKey, int> prepared_index;
-  std::vector<PrepareKey> prepared_keys;
-  for (std::size_t m = 0; m < suite.maps.size(); ++m) {
-    for (std::size_t v = 0; v < suite.variants.size(); ++v) {
-      const PipelineConfig& config = suite.variants[v].config;
-      for (const SuiteQuery& q : maps[m].queries) {
-        for (int r = 0; r < suite.repeats; ++r) {
-          ++result.total;
-          const std::string id = RunId(suite.variants[v].name, suite.maps[m].name, q.index, r);
-          if (recorded.run_ids.count(id) != 0) {
-            ++result.already_recorded;
-            continue;
-          }
-          if (!filter.Accepts(id)) {
-            ++result.filtered_out;
-            continue;
-          }
-          const PrepareKey key{static_cast<int>(m), static_cast<int>(config.map.unknown),
-                               config.robot.radius};
-          auto [it, inserted] = prepared_index.emplace(key, static_cast<int>(prepared_keys.size()));
-          if (inserted) prepared_keys.push_back(key);
-          tasks.push_back({static_cast<int>(v), static_cast<int>(m), q.index, r, it->second});
-        }
-      }
-    }
-  }
+  RunExecutor executor;
+  if (!LoadExecutor(suite, manifest, /*rank=*/-1, &executor, &why)) return Failure(result, why);
+  const std::vector<std::size_t> todo =
+      SelectRuns(executor.tasks(), recorded.run_ids, filter, options.shard, &result);
 
   RunsWriter writer;
   if (!writer.Open(result.runs_path, /*append=*/true, &why)) return Failure(result, why);
-
-  std::vector<Pipeline> pipelines;
-  std::vector<bool> serialised;  // the variant's backend is not thread-safe
-  for (const SuiteVariant& v : suite.variants) {
-    pipelines.emplace_back(v.config);
-    serialised.push_back(!CreateQpSolver(v.config.qp)->capabilities().thread_safe);
-  }
-
-  // Prepare() depends on the variant only through map.unknown and robot.radius: any variant
-  // with that key prepares it.
-  std::vector<PreparedMap> prepared(prepared_keys.size());
-  std::vector<const Pipeline*> preparer(prepared_keys.size(), nullptr);
-  for (const Task& t : tasks) {
-    if (preparer[t.prepared] == nullptr) preparer[t.prepared] = &pipelines[t.variant];
-  }
-  RunParallel(options.jobs, prepared.size(), [&](int, std::size_t i) {
-    prepared[i] = preparer[i]->Prepare(maps[std::get<0>(prepared_keys[i])].map);
-  });
-
-  // ---- the runs
-  std::mutex serial_backend;  // held around every run of a non-thread-safe backend
-  std::vector<std::vector<std::unique_ptr<PlanWorkspace>>> workspaces(
-      std::max(1, options.jobs));
-  for (auto& per_worker : workspaces) per_worker.resize(suite.variants.size());
-  std::mutex count_mutex;
-  SweepProgress progress(log, static_cast<int>(tasks.size()), options.progress_redraw);
-  RunParallel(options.jobs, tasks.size(), [&](int worker, std::size_t item) {
-    const Task& t = tasks[item];
-    const SuiteVariant& variant = suite.variants[t.variant];
-    const SuiteMap& entry = suite.maps[t.map];
-    const SuiteQuery& query = maps[t.map].queries[t.query];
-    const PreparedMap& map = prepared[t.prepared];
-    std::unique_ptr<PlanWorkspace>& workspace = workspaces[worker][t.variant];
-    if (!workspace) workspace = std::make_unique<PlanWorkspace>();
-
-    PlanResult plan;
-    try {
-      std::unique_lock<std::mutex> lock(serial_backend, std::defer_lock);
-      if (serialised[t.variant]) lock.lock();
-      plan = pipelines[t.variant].Plan(map, query.start, query.goal, workspace.get());
-    } catch (const std::exception& e) {
-      plan = UnplannedResult(variant.config, query.start, query.goal, Status::kSolverError,
-                             std::string("exception: ") + e.what());
-      workspace.reset();  // its instances may be in any state
+  executor.Prepare(todo, options.jobs);
+  RunsWriter trajectories;  // the dashboard's drill-down: a map line each, then a line per run
+  if (options.save_trajectories) {
+    const std::string path = (fs::path(options.out_dir) / kTrajectoriesFileName).string();
+    bool cut = false;
+    if ((options.resume && !RepairRunsFileTail(path, &cut, &why)) ||
+        !trajectories.Open(path, /*append=*/options.resume, &why)) {
+      return Failure(result, why);
     }
-    RunIdentity id;
-    id.suite = suite.name;
-    id.variant = variant.name;
-    id.config_name = variant.config.name;
-    id.config_file = variant.config_file;
-    id.overrides = variant.overrides;
-    id.map = entry.name;
-    id.map_source = entry.generated ? "generator" : "file";
-    id.map_file = entry.file;
-    id.map_seed = entry.generated ? static_cast<std::int64_t>(entry.generator.seed) : -1;
-    id.map_width = map.map.width();
-    id.map_height = map.map.height();
-    id.map_resolution = map.map.resolution();
-    id.prepare_time_s = map.time_s;
-    id.query = query.index;
-    id.query_kind = query.kind;
-    id.query_seed = query.seed;
-    id.repeat = t.repeat;
-    const bool written = writer.Append(MakeRunRow(id, plan));
-    const bool success = plan.status == Status::kSuccess;
+    for (const std::string& line : executor.MapRecordLines()) trajectories.AppendLine(line);
+    executor.set_save_trajectories(true);
+  }
+
+  std::mutex count_mutex;
+  SweepProgress progress(log, static_cast<int>(todo.size()), options.progress_redraw);
+  RunParallel(options.jobs, todo.size(), [&](int worker, std::size_t item) {
+    const TaskResult run = executor.Run(worker, todo[item]);
+    bool written = writer.AppendLine(run.line);
+    if (!run.trajectory_line.empty()) written = trajectories.AppendLine(run.trajectory_line) && written;
     {
       std::lock_guard<std::mutex> lock(count_mutex);
       ++result.ran;
-      if (success) ++result.succeeded;
+      if (run.success) ++result.succeeded;
       if (!written) ++result.write_errors;
     }
-    if (options.show_progress) progress.RunDone(success);
+    if (options.show_progress) progress.RunDone(run.success);
   });
   if (options.show_progress) progress.Finish();
   result.wall_time_s = wall.Seconds();

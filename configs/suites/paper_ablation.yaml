@@ -35,3 +35,5 @@ variants:
   - config: ../ablations/qp_ipm_implicated_retry.yaml
   - config: ../ablations/qp_nlopt.yaml
   - config: ../ablations/qp_ceres.yaml
+  - config: ../ablations/timeopt_min_scale.yaml
+  - config: ../ablations/timeopt_min_time.yaml

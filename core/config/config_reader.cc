@@ -212,6 +212,26 @@ ConfigReader ConfigReader::Section(const std::string& key, const std::string& de
   return ConfigReader(value, path_ + "." + key, schema_);
 }
 
+std::vector<ConfigReader::ScalarEntry> ConfigReader::ScalarMap(const std::string& key,
+                                                               const std::string& description) {
+  Document(key, "map", "", "", "", description);
+  std::vector<ScalarEntry> entries;
+  const ConfigValue* value = Lookup(key);
+  if (value == nullptr) return entries;
+  if (!value->is_map()) Fail(*value, key, "expected a map of options, got '" + value->ToFlowText() + "'");
+  for (const auto& [name, item] : value->members()) {
+    if (item.kind() != ConfigValue::Kind::kScalar) {
+      Fail(item, key + "." + name, "expected a scalar value, got '" + item.ToFlowText() + "'");
+    }
+    entries.push_back({name, item.scalar(), item.location()});
+  }
+  return entries;
+}
+
+void ConfigReader::Invalid(const std::string& why) const {
+  throw ConfigError(location().ToString() + ": " + path_ + ": " + why);
+}
+
 void ConfigReader::Finish() const {
   if (section_ == nullptr || !section_->is_map()) return;
   for (const auto& [key, value] : section_->members()) {

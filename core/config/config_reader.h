@@ -78,9 +78,30 @@ class ConfigReader {
   ConfigReader Section(const std::string& key, const std::string& description);
   // Changes the section label used for schema rows (e.g. "qp[admm]" for type-specific keys).
   void SetSchemaSection(const std::string& label) { schema_section_ = label; }
+  const std::string& schema_section() const { return schema_section_; }
+
+  // A map of free-form scalar options passed through to a third-party library (Ipopt's or
+  // NLopt's own option names, which trajlab does not know): key -> (text, location). The key
+  // counts as read; its entries are for the caller to validate (absent -> empty).
+  struct ScalarEntry {
+    std::string key;
+    std::string text;
+    ConfigLocation location;
+  };
+  std::vector<ScalarEntry> ScalarMap(const std::string& key, const std::string& description);
 
   // Throws ConfigError for the first key that was never read.
   void Finish() const;
+
+  // A failure of options read from this section that the per-key ranges cannot express
+  // (cross-key rules such as degree >= 2k - 1): ConfigError "file:line: path: why".
+  [[noreturn]] void Invalid(const std::string& why) const;
+  // Invalid(why) when `options.IsValid(&why)` is false (every Options struct has IsValid).
+  template <typename Options>
+  void RequireValid(const Options& options) const {
+    std::string why;
+    if (!options.IsValid(&why)) Invalid(why);
+  }
 
   const std::string& path() const { return path_; }
   ConfigLocation location() const;

@@ -48,7 +48,7 @@ ReadResult<GridMap> LoadMap(const std::string& path, const LoadMapOptions& optio
     case MapFormat::kRosYaml:
       return ReadRosMap(path, options.ros);
     case MapFormat::kMovingAi:
-      return ReadMovingAiMap(path);
+      return ReadMovingAiMap(path, options.ros.max_cells);
   }
   return ReadResult<GridMap>::Failure(Status::kInvalidInput, "unhandled map format");
 }

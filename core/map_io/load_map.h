@@ -19,7 +19,7 @@ bool MapFormatOf(const std::string& path, MapFormat* format, std::string* why);
 
 struct LoadMapOptions {
   // Options of the ROS reader (unknown policy, default: unknown cells are occupied).
-  // MovingAI maps have no unknown cells, so they ignore it.
+  // MovingAI maps have no unknown cells, so they ignore it; its max_cells caps both kinds.
   RosMapOptions ros;
 
   bool IsValid(std::string* why) const { return ros.IsValid(why); }

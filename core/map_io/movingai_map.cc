@@ -1,5 +1,6 @@
 #include "core/map_io/movingai_map.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -114,7 +115,8 @@ bool MapCharOccupancy(char c, Occupancy* occupancy) {
 
 }  // namespace
 
-ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string& source) {
+ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string& source,
+                                     std::int64_t max_cells) {
   using Result = ReadResult<GridMap>;
   LineCursor cursor(text);
   std::string_view line;
@@ -156,6 +158,8 @@ ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string&
                                At(source, n) + "'map' line before both 'height' and 'width'" +
                                    " were given");
       }
+      const std::string too_large = CheckMapCells(width, height, max_cells, "max_cells");
+      if (!too_large.empty()) return Result::Failure(Status::kInvalidInput, At(source, n) + too_large);
       saw_map = true;
     } else {
       return Result::Failure(Status::kInvalidInput,
@@ -169,7 +173,11 @@ ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string&
                                "'height N', 'width N', 'map')");
   }
 
-  GridMap map(width, height, 1.0, Eigen::Vector2d::Zero());
+  // The rows are read before the grid is allocated, so that a header claiming a large map
+  // costs no more memory than the text actually holds.
+  std::vector<Occupancy> cells;
+  cells.reserve(std::min(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+                         text.size()));
   for (int row = 0; row < height; ++row) {
     if (!cursor.Next(&line)) {
       return Result::Failure(Status::kInvalidInput,
@@ -192,7 +200,7 @@ ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string&
                 Printable(line[static_cast<std::size_t>(x)]) +
                 " (expected one of . G S passable, @ O T W blocked)");
       }
-      map.Set(Cell{x, row}, occupancy);
+      cells.push_back(occupancy);
     }
   }
   while (cursor.Next(&line)) {
@@ -203,13 +211,19 @@ ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string&
                                  Quote(line));
     }
   }
+  GridMap map(width, height, 1.0, Eigen::Vector2d::Zero());
+  for (int row = 0; row < height; ++row) {
+    for (int x = 0; x < width; ++x) {
+      map.Set(Cell{x, row}, cells[static_cast<std::size_t>(row) * width + x]);
+    }
+  }
   return Result::Success(std::move(map));
 }
 
-ReadResult<GridMap> ReadMovingAiMap(const std::string& path) {
+ReadResult<GridMap> ReadMovingAiMap(const std::string& path, std::int64_t max_cells) {
   ReadResult<std::string> file = ReadWholeFile(path, "MovingAI map");
   if (!file.ok()) return ReadResult<GridMap>::FailureFrom(file);
-  return ParseMovingAiMap(file.value, path);
+  return ParseMovingAiMap(file.value, path, max_cells);
 }
 
 ReadResult<std::vector<MovingAiScenario>> ParseMovingAiScenarios(const std::string& text,

@@ -6,11 +6,13 @@
 // Passable: '.' 'G' 'S'; blocked: '@' 'O' 'T' 'W'. CRLF line endings are accepted.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/cell.h"
 #include "core/grid_map.h"
+#include "core/map_io/map_limits.h"
 #include "core/map_io/read_result.h"
 
 namespace trajlab {
@@ -28,9 +30,12 @@ struct MovingAiScenario {
 };
 
 // Reads a `.map` file. Errors (status kInvalidInput) name the file, line and column.
-ReadResult<GridMap> ReadMovingAiMap(const std::string& path);
+// A map of more than max_cells cells is rejected after its header (map_limits.h).
+ReadResult<GridMap> ReadMovingAiMap(const std::string& path,
+                                    std::int64_t max_cells = kDefaultMaxMapCells);
 // Same from text already in memory; `source` names it in messages.
-ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string& source);
+ReadResult<GridMap> ParseMovingAiMap(const std::string& text, const std::string& source,
+                                     std::int64_t max_cells = kDefaultMaxMapCells);
 
 // Reads a `.scen` file (first line `version 1`; blank lines are skipped).
 ReadResult<std::vector<MovingAiScenario>> ReadMovingAiScenarios(const std::string& path);

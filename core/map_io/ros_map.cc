@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -98,9 +99,11 @@ RosMapYaml ParseYamlOrThrow(const std::string& text, const std::string& yaml_pat
 
   const YAML::Node resolution = reader.Require("resolution", "metres per cell, a number > 0");
   yaml.resolution = reader.Number(resolution, "resolution");
-  if (!(yaml.resolution > 0.0)) {
-    reader.Fail(resolution, "key 'resolution' must be > 0 (metres per cell), found " +
-                                reader.Describe(resolution));
+  if (!(yaml.resolution >= kMinMapResolution && yaml.resolution <= kMaxMapResolution)) {
+    std::ostringstream os;
+    os << "key 'resolution' must be between " << kMinMapResolution << " and "
+       << kMaxMapResolution << " metres per cell, found " << reader.Describe(resolution);
+    reader.Fail(resolution, os.str());
   }
 
   const YAML::Node origin = reader.Require("origin", "a list [x, y, yaw] in metres and radians");
@@ -110,6 +113,15 @@ RosMapYaml ParseYamlOrThrow(const std::string& text, const std::string& yaml_pat
   }
   const double x = reader.Number(origin[0], "origin[0] (x)");
   const double y = reader.Number(origin[1], "origin[1] (y)");
+  for (int axis = 0; axis < 2; ++axis) {
+    const double value = axis == 0 ? x : y;
+    if (std::abs(value) > kMaxMapOriginMagnitude) {
+      std::ostringstream os;
+      os << "key 'origin' must have |x|, |y| <= " << kMaxMapOriginMagnitude
+         << " m, found origin[" << axis << "] = " << reader.Describe(origin[axis]);
+      reader.Fail(origin[axis], os.str());
+    }
+  }
   const double yaw = reader.Number(origin[2], "origin[2] (yaw)");
   if (yaw != 0.0) {
     throw YamlError{Status::kUnsupported,
@@ -184,6 +196,10 @@ bool RosMapOptions::IsValid(std::string* why) const {
     if (why != nullptr) *why = "RosMapOptions: unknown_policy must be occupied or free";
     return false;
   }
+  if (max_cells <= 0) {
+    if (why != nullptr) *why = "RosMapOptions: max_cells must be positive";
+    return false;
+  }
   return true;
 }
 
@@ -241,6 +257,13 @@ ReadResult<GridMap> ReadRosMap(const std::string& yaml_path, const RosMapOptions
   if (!image.ok()) {
     return ReadResult<GridMap>::Failure(
         image.status, image.message + " (the image named by '" + yaml_path + "')");
+  }
+  const std::string too_large = CheckMapCells(image.value.width, image.value.height,
+                                              options.max_cells, "max_cells");
+  if (!too_large.empty()) {
+    return ReadResult<GridMap>::Failure(
+        Status::kInvalidInput, yaml.value.image_path + ": " + too_large + " (the image named by '" +
+                                   yaml_path + "')");
   }
   GridMap map = RosImageToGridMap(image.value, yaml.value);
   if (!options.keep_unknown) map = map.ResolveUnknown(options.unknown_policy);

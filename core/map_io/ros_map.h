@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "core/grid_map.h"
+#include "core/map_io/map_limits.h"
 #include "core/map_io/pgm_image.h"
 #include "core/map_io/read_result.h"
 
@@ -47,6 +48,8 @@ struct RosMapOptions {
   // true: return the raw trinary map with Occupancy::kUnknown cells kept (unknown_policy
   // is then not applied).
   bool keep_unknown = false;
+  // Larger images are rejected before the grid is built (map_limits.h).
+  std::int64_t max_cells = kDefaultMaxMapCells;
 
   bool IsValid(std::string* why) const;
 };

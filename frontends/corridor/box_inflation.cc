@@ -206,4 +206,14 @@ CorridorResult BoxInflationCorridor::DoGenerate(const GridMap& map,
   return result;
 }
 
+BoxInflationOptions ReadBoxInflationOptions(ConfigReader& r) {
+  BoxInflationOptions o;
+  o.max_half_size = r.Number("max_half_size", o.max_half_size, NumberRange::Positive(), "m",
+                             "largest growth of a box side from its seed");
+  o.min_overlap = r.Number("min_overlap", o.min_overlap, NumberRange::NonNegative(), "m",
+                           "junctions at least this wide in x and y wherever the map allows");
+  r.RequireValid(o);
+  return o;
+}
+
 }  // namespace trajlab

@@ -28,6 +28,7 @@
 
 #include <string>
 
+#include "core/config/config_reader.h"
 #include "frontends/corridor/corridor_generator.h"
 
 namespace trajlab {
@@ -44,6 +45,9 @@ struct BoxInflationOptions {
 
   bool IsValid(std::string* why) const;
 };
+
+// The `corridor[box_inflation]` keys, validated.
+BoxInflationOptions ReadBoxInflationOptions(ConfigReader& reader);
 
 class BoxInflationCorridor final : public CorridorGenerator {
  public:

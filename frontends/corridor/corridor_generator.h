@@ -6,7 +6,7 @@
 
 #include "core/cell.h"
 #include "core/grid_map.h"
-#include "frontends/corridor/corridor.h"
+#include "core/corridor.h"
 
 namespace trajlab {
 

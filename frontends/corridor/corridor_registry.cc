@@ -6,11 +6,13 @@
 
 namespace trajlab {
 
-const Registry<CorridorGenerator>& CorridorGeneratorRegistry() {
-  static const Registry<CorridorGenerator> registry(
+Registry<CorridorGenerator>& CorridorGeneratorRegistry() {
+  static Registry<CorridorGenerator> registry(
       "corridor generator",
       {
-          {"box_inflation", [] { return std::make_unique<BoxInflationCorridor>(); }},
+          {"box_inflation", "boxes grown around the path until they touch obstacles (paper Fig. 2)", [](ConfigReader& r) {
+             return std::make_unique<BoxInflationCorridor>(ReadBoxInflationOptions(r));
+           }},
       });
   return registry;
 }

@@ -6,6 +6,6 @@
 
 namespace trajlab {
 
-const Registry<CorridorGenerator>& CorridorGeneratorRegistry();
+Registry<CorridorGenerator>& CorridorGeneratorRegistry();
 
 }  // namespace trajlab

@@ -9,25 +9,25 @@
 
 namespace trajlab {
 
-const Registry<PathSearch>& PathSearchRegistry() {
-  static const Registry<PathSearch> registry(
+Registry<PathSearch>& PathSearchRegistry() {
+  static Registry<PathSearch> registry(
       "path search",
       {
-          {"astar", [] { return std::unique_ptr<PathSearch>(new AStarSearch()); }},
-          {"dijkstra", [] { return std::unique_ptr<PathSearch>(new DijkstraSearch()); }},
-          {"jps", [] { return std::unique_ptr<PathSearch>(new JumpPointSearch()); }},
-          {"theta_star", [] { return std::unique_ptr<PathSearch>(new ThetaStarSearch()); }},
+          {"astar", "A* with the octile heuristic (paper)", [](ConfigReader&) { return std::unique_ptr<PathSearch>(new AStarSearch()); }},
+          {"dijkstra", "uniform-cost search", [](ConfigReader&) { return std::unique_ptr<PathSearch>(new DijkstraSearch()); }},
+          {"jps", "jump point search", [](ConfigReader&) { return std::unique_ptr<PathSearch>(new JumpPointSearch()); }},
+          {"theta_star", "any-angle Theta*", [](ConfigReader&) { return std::unique_ptr<PathSearch>(new ThetaStarSearch()); }},
       });
   return registry;
 }
 
-const Registry<PathSimplifier>& PathSimplifierRegistry() {
-  static const Registry<PathSimplifier> registry(
+Registry<PathSimplifier>& PathSimplifierRegistry() {
+  static Registry<PathSimplifier> registry(
       "path simplifier",
       {
-          {"line_of_sight",
-           [] { return std::unique_ptr<PathSimplifier>(new LineOfSightSimplifier()); }},
-          {"none", [] { return std::unique_ptr<PathSimplifier>(new NoSimplifier()); }},
+          {"line_of_sight", "drop waypoints while the line of sight stays free (paper §2.2)",
+           [](ConfigReader&) { return std::unique_ptr<PathSimplifier>(new LineOfSightSimplifier()); }},
+          {"none", "keep every search cell", [](ConfigReader&) { return std::unique_ptr<PathSimplifier>(new NoSimplifier()); }},
       });
   return registry;
 }

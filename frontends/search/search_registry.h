@@ -9,9 +9,9 @@
 namespace trajlab {
 
 // astar, dijkstra, jps, theta_star (default SearchOptions; set others with SetOptions).
-const Registry<PathSearch>& PathSearchRegistry();
+Registry<PathSearch>& PathSearchRegistry();
 
 // line_of_sight, none.
-const Registry<PathSimplifier>& PathSimplifierRegistry();
+Registry<PathSimplifier>& PathSimplifierRegistry();
 
 }  // namespace trajlab

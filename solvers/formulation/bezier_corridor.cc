@@ -110,24 +110,6 @@ bool BezierCorridorInput::IsValid(std::string* why) const {
 
 namespace {
 
-const char* AxisName(int axis) {
-  static const char* const kNames[] = {"x", "y", "z"};
-  return axis >= 0 && axis < 3 ? kNames[axis] : "axis";
-}
-
-const char* KindName(RowLabel::Kind kind) {
-  switch (kind) {
-    case RowLabel::Kind::kCorridor: return "corridor";
-    case RowLabel::Kind::kVelocity: return "velocity";
-    case RowLabel::Kind::kAcceleration: return "acceleration";
-    case RowLabel::Kind::kJerk: return "jerk";
-    case RowLabel::Kind::kStart: return "start";
-    case RowLabel::Kind::kEnd: return "end";
-    case RowLabel::Kind::kContinuity: return "continuity";
-  }
-  return "?";
-}
-
 using Triplet = Eigen::Triplet<double, int>;
 
 // Appends rows of the constraint matrix together with their bounds and labels. A row is
@@ -226,29 +208,6 @@ std::string DescribePoint(const Eigen::VectorXd& p) {
 }
 
 }  // namespace
-
-std::string DescribeRow(const RowLabel& label) {
-  std::ostringstream os;
-  switch (label.kind) {
-    case RowLabel::Kind::kCorridor:
-    case RowLabel::Kind::kVelocity:
-    case RowLabel::Kind::kAcceleration:
-    case RowLabel::Kind::kJerk:
-      os << "segment " << label.segment << ", " << KindName(label.kind) << " "
-         << AxisName(label.axis) << ", control point " << label.index;
-      break;
-    case RowLabel::Kind::kStart:
-    case RowLabel::Kind::kEnd:
-      os << KindName(label.kind) << " state, derivative " << label.index << ", "
-         << AxisName(label.axis);
-      break;
-    case RowLabel::Kind::kContinuity:
-      os << "joint " << label.segment << "|" << label.segment + 1 << ", continuity of order "
-         << label.index << ", " << AxisName(label.axis);
-      break;
-  }
-  return os.str();
-}
 
 Eigen::MatrixXd BernsteinEnergyHessian(int degree, int order, double duration) {
   const int n = degree;

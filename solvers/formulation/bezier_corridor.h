@@ -67,6 +67,7 @@
 #include "core/kinematic_limits.h"
 #include "core/polynomial_trajectory.h"
 #include "core/status.h"
+#include "solvers/formulation/constraint_row.h"
 #include "solvers/qp/qp_problem.h"
 #include "solvers/qp/qp_solver.h"
 
@@ -121,30 +122,6 @@ struct BezierCorridorInput {
   // that the enabled constraints need valid. A geometric impossibility (start outside box 0,
   // a box emptied by the margin) is not a contract violation: Build reports it as infeasible.
   bool IsValid(std::string* why) const;
-};
-
-// What one row of the QP constrains, for messages and the infeasibility report.
-struct RowLabel {
-  enum class Kind { kCorridor, kVelocity, kAcceleration, kJerk, kStart, kEnd, kContinuity };
-  Kind kind = Kind::kCorridor;
-  int segment = 0;  // segment j (for kContinuity: the joint between j and j + 1)
-  int axis = 0;     // d
-  int index = 0;    // control point i (corridor, hodographs) or derivative order r
-  bool is_equality() const {
-    return kind == Kind::kStart || kind == Kind::kEnd || kind == Kind::kContinuity;
-  }
-};
-
-// "segment 3, velocity y, control point 2", "joint 4|5, continuity of order 1, x", ...
-std::string DescribeRow(const RowLabel& label);
-
-// One row of an infeasible QP that the evidence points at.
-struct TightConstraint {
-  int row = 0;
-  RowLabel label;
-  double weight = 0.0;     // |y_row| / max |y| over the inequality rows (certificate), or 0
-  double violation = 0.0;  // how far the returned x violates the row, in the row's units (m)
-  std::string description;  // DescribeRow(label)
 };
 
 class BezierCorridorFormulation {

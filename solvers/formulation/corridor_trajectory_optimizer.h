@@ -13,7 +13,7 @@
 #include "core/kinematic_limits.h"
 #include "core/polynomial_trajectory.h"
 #include "core/status.h"
-#include "frontends/corridor/corridor.h"
+#include "core/corridor.h"
 #include "solvers/formulation/bezier_corridor.h"
 #include "solvers/qp/qp_problem.h"
 #include "solvers/qp/equality_projection.h"

@@ -12,45 +12,18 @@
 #include <ceres/solver.h>
 
 #include "core/stopwatch.h"
+#include "solvers/qp/internal/ceres_pass_through.h"
+#include "solvers/qp/internal/certificates.h"
+#include "solvers/qp/internal/vector_norms.h"
 #include "solvers/qp/qp_row_split.h"
 
 namespace trajlab {
-
-bool CeresOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (!(initial_penalty > 0.0) || !std::isfinite(initial_penalty)) {
-    return fail("initial_penalty must be a finite number > 0");
-  }
-  if (!(penalty_growth > 1.0) || !std::isfinite(penalty_growth)) {
-    return fail("penalty_growth must be a finite number > 1");
-  }
-  if (!(max_penalty >= initial_penalty) || !std::isfinite(max_penalty)) {
-    return fail("max_penalty must be finite and >= initial_penalty");
-  }
-  if (!(sufficient_decrease > 0.0 && sufficient_decrease < 1.0)) {
-    return fail("sufficient_decrease must be in (0, 1)");
-  }
-  if (max_outer_iterations < 1) return fail("max_outer_iterations must be >= 1");
-  if (max_inner_iterations < 1) return fail("max_inner_iterations must be >= 1");
-  if (!(proximal_weight > 0.0) || !std::isfinite(proximal_weight)) {
-    return fail("proximal_weight must be a finite number > 0");
-  }
-  if (!(pd_threshold > 0.0 && pd_threshold < 1.0)) return fail("pd_threshold must be in (0, 1)");
-  if (!(certificate_tolerance > 0.0 && certificate_tolerance < 1.0)) {
-    return fail("certificate_tolerance must be in (0, 1)");
-  }
-  if (dense_max_variables < 0) return fail("dense_max_variables must be >= 0");
-  return true;
-}
 
 namespace {
 
 using RowMajorSparse = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
-double InfNorm(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+using qp_internal::InfNorm;
 
 // One scalar residual r = scale·(aᵀx_S + shift) over the variables S of one row, optionally
 // hinged: r = scale·max(0, aᵀx_S + shift). scale and shift are read through pointers so that
@@ -137,17 +110,7 @@ bool CertifiesPrimalInfeasibility(const QpProblem& p, const Eigen::VectorXd& dy,
   const double norm = InfNorm(dy);
   if (!(norm > 0.0)) return false;
   if (InfNorm(p.A.transpose() * dy) > eps * norm) return false;
-  double support = 0.0;
-  for (Eigen::Index i = 0; i < dy.size(); ++i) {
-    if (dy[i] > 0.0) {
-      if (std::isinf(p.u[i])) return false;
-      support += p.u[i] * dy[i];
-    } else if (dy[i] < 0.0) {
-      if (std::isinf(p.l[i])) return false;
-      support += p.l[i] * dy[i];
-    }
-  }
-  return support < -eps * norm;
+  return qp_internal::BoxSupport(dy, 1.0, p.l, p.u) < -eps * norm;
 }
 
 // OSQP's dual infeasibility test on an iterate step δx: Pδx ≈ 0, qᵀδx < 0 and Aδx in the
@@ -157,12 +120,7 @@ bool CertifiesUnboundedness(const QpProblem& p, const Eigen::VectorXd& dx, doubl
   if (!(norm > 0.0)) return false;
   if (InfNorm(p.MultiplyP(dx)) > eps * norm) return false;
   if (!(p.q.dot(dx) < -eps * norm)) return false;
-  const Eigen::VectorXd Adx = p.A * dx;
-  for (Eigen::Index i = 0; i < Adx.size(); ++i) {
-    if (std::isfinite(p.u[i]) && Adx[i] > eps * norm) return false;
-    if (std::isfinite(p.l[i]) && Adx[i] < -eps * norm) return false;
-  }
-  return true;
+  return qp_internal::WithinRecessionCone(p.A * dx, p.l, p.u, eps * norm);
 }
 
 std::vector<double> RowCoefficients(const RowMajorSparse& M, int row, double sign,
@@ -284,6 +242,9 @@ QpSolution CeresQpSolver::DoSolve(const QpProblem& p, const QpSettings& settings
   ceres_options.num_threads = 1;
   ceres_options.logging_type = settings.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   ceres_options.minimizer_progress_to_stdout = settings.verbose;
+  if (!qp_internal::ApplyCeresOptions(options_.ceres_options, &ceres_options, &why)) {
+    return finish(Status::kInvalidInput, "ceres options: " + why);  // the config's, last
+  }
 
   const int max_outer = std::min(options_.max_outer_iterations, settings.max_iter);
   double rho = options_.initial_penalty;

@@ -6,32 +6,13 @@
 #include <vector>
 
 #include "core/stopwatch.h"
+#include "solvers/qp/internal/certificates.h"
+#include "solvers/qp/internal/folded_kkt_system.h"
+#include "solvers/qp/internal/sparse_kernels.h"
+#include "solvers/qp/internal/vector_norms.h"
 #include "solvers/qp/quasidefinite_ldl.h"
-#include "solvers/qp/row_folding.h"
 
 namespace trajlab {
-
-bool IpmOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!(step_fraction > 0.0 && step_fraction < 1.0)) return fail("step_fraction must lie in (0, 1)");
-  if (!positive(primal_regularization)) return fail("primal_regularization must be > 0");
-  if (!positive(dual_regularization)) return fail("dual_regularization must be > 0");
-  if (refinement_steps < 0) return fail("refinement_steps must be >= 0");
-  if (!positive(gap_factor)) return fail("gap_factor must be > 0");
-  if (!positive(eps_prim_inf) || !positive(eps_dual_inf)) {
-    return fail("eps_prim_inf and eps_dual_inf must be > 0");
-  }
-  if (!(infeasibility_growth > 1.0) || !std::isfinite(infeasibility_growth)) {
-    return fail("infeasibility_growth must be > 1");
-  }
-  if (stall_iterations <= 0) return fail("stall_iterations must be positive");
-  if (!positive(infinity)) return fail("infinity must be > 0");
-  return true;
-}
 
 QpCapabilities IpmSolver::capabilities() const {
   QpCapabilities caps;
@@ -48,8 +29,7 @@ QpCapabilities IpmSolver::capabilities() const {
 namespace {
 
 using Eigen::VectorXd;
-
-double InfNorm(const VectorXd& v) { return v.size() > 0 ? v.cwiseAbs().maxCoeff() : 0.0; }
+using qp_internal::InfNorm;
 
 // Refinement stops once the residual of the unregularised system is this small relative to
 // its right-hand side.
@@ -57,6 +37,8 @@ constexpr double kRefinementTolerance = 1e-13;
 // An iterate whose merit max(r_p, r_d, complementarity) exceeds the best one by this factor
 // means the end game broke down; an acceptable earlier point is then returned.
 constexpr double kBreakdownGrowth = 10.0;
+// The floor of δ_x on problems with a tiny curvature (PrimalRegularization).
+constexpr double kMinPrimalRegularization = 1e-9;
 
 // One Solve() call: the scaled kept rows, the fixed-pattern KKT system and the iterates.
 class IpmRun {
@@ -74,8 +56,21 @@ class IpmRun {
   void SolveRefined(VectorXd* rhs);
   // Direction for the complementarity targets c_l = s_l λ_l − target_l (likewise u).
   void Direction(const VectorXd& c_l, const VectorXd& c_u);
-  // Largest α ≤ 1 keeping s + α ds and λ + α dλ nonnegative.
-  double MaxStep() const;
+  // Largest α ≤ 1 keeping v + α dv nonnegative on every finite side: the primal step with
+  // (s, ds), the dual one with (λ, dλ).
+  double MaxStep(const VectorXd& v_lo, const VectorXd& dv_lo, const VectorXd& v_hi,
+                 const VectorXd& dv_hi) const;
+  double MaxPrimalStep() const { return MaxStep(s_lo_, ds_lo_, s_hi_, ds_hi_); }
+  double MaxDualStep() const { return MaxStep(z_lo_, dz_lo_, z_hi_, dz_hi_); }
+  // Mehrotra's starting-point shift (Nocedal & Wright §16.6): after the affine direction of
+  // the initial point, x += dx, y += dy on equality rows, and every slack and inequality
+  // multiplier v becomes max(1, |v + dv|).
+  void ShiftStart();
+  // δ_x = primal_regularization × min(1, max|Pᵢⱼ|), at least kMinPrimalRegularization: large
+  // enough to keep the pivots of variables without curvature (LP parts) away from rounding,
+  // small against a problem's own small curvature, which two refinement steps must still
+  // correct.
+  double PrimalRegularization() const;
   void FullMultipliers(const VectorXd& y_rows, VectorXd* y) const;
   bool PrimalInfeasible();
   bool DualInfeasible();
@@ -96,19 +91,11 @@ class IpmRun {
   std::vector<char> has_lo_, has_hi_, equality_;
   int sides_ = 0;                 // finite inequality sides (complementarity pairs)
 
-  // Rows of the Newton system: equality rows and the inequality rows that do not fold
-  // (solvers/qp/row_folding.h); kkt_index_[t] = n + position, or −1 for a folded row, whose
-  // W_t·A_tᵀA_t goes into the (1,1) block instead.
-  std::vector<int> kkt_index_;
-  struct FoldedEntry {
-    int position;        // value position in kkt_
-    int row;             // kept row t
-    double coefficient;  // A_ta·A_tb
-  };
-  std::vector<FoldedEntry> folded_entries_;
-  SparseMatrix kkt_;              // upper triangle of [P + Σ_folded W A_tᵀA_t + δI, A_Kᵀ; A_K, −D]
-  std::vector<double> base_values_;
-  std::vector<int> diagonal_;     // value position of each diagonal entry
+  // The Newton system [P + Σ_folded W_t A_tᵀA_t + δI, A_Kᵀ; A_K, −D] (folded_kkt_system.h):
+  // equality rows and the inequality rows that do not fold (solvers/qp/row_folding.h) stay;
+  // system_index()[t] = n + position, or −1 for a folded row, whose W_t·A_tᵀA_t goes into the
+  // (1,1) block instead.
+  qp_internal::FoldedKktSystem kkt_;
   QuasiDefiniteLdl ldl_;
   VectorXd d_true_;               // D without regularisation (0 on equality rows)
 
@@ -188,75 +175,19 @@ bool IpmRun::Setup(std::string* error) {
   a_.resize(k_, n_);
   a_.setFromTriplets(entries.begin(), entries.end());
   at_ = a_.transpose();
-  at_.makeCompressed();  // column t = row t of A, read through outerIndexPtr below
+  at_.makeCompressed();  // column t = row t of A
 
   // Which inequality rows fold into the (1,1) block (no fill: their columns pairwise in P).
-  // RowFoldsWithoutFill reads P's pattern as compressed CSC (no reserved gaps).
-  SparseMatrix compressed;
-  if (!problem_.P.isCompressed()) {
-    compressed = problem_.P;
-    compressed.makeCompressed();
-  }
-  const SparseMatrix& P = problem_.P.isCompressed() ? problem_.P : compressed;
-  p_max_ = MaxAbsEntry(P);
-  kkt_index_.assign(k_, -1);
-  int kept = 0;
-  for (int t = 0; t < k_; ++t) {
-    const int begin = at_.outerIndexPtr()[t];
-    const int count = at_.outerIndexPtr()[t + 1] - begin;
-    const bool fold = !equality_[t] &&
-                      RowFoldsWithoutFill(P.outerIndexPtr(), P.innerIndexPtr(),
-                                          at_.innerIndexPtr() + begin, count);
-    if (!fold) kkt_index_[t] = n_ + kept++;
-  }
-  // Upper triangle of the KKT matrix: P's upper entries, every diagonal, and column
-  // kkt_index_[t] holding row t of A for the rows that stay.
-  const int size = n_ + kept;
-  entries.clear();
-  entries.reserve(P.nonZeros() + a_.nonZeros() + size);
-  for (int col = 0; col < P.outerSize(); ++col) {
-    for (SparseMatrix::InnerIterator it(P, col); it; ++it) {
-      entries.emplace_back(it.row(), col, it.value());
-    }
-  }
-  for (int j = 0; j < size; ++j) entries.emplace_back(j, j, 0.0);
-  for (int col = 0; col < a_.outerSize(); ++col) {
-    for (SparseMatrix::InnerIterator it(a_, col); it; ++it) {
-      const int index = kkt_index_[it.row()];
-      if (index >= 0) entries.emplace_back(col, index, it.value());
-    }
-  }
-  kkt_.resize(size, size);
-  kkt_.setFromTriplets(entries.begin(), entries.end());
-  kkt_.makeCompressed();
-  base_values_.assign(kkt_.valuePtr(), kkt_.valuePtr() + kkt_.nonZeros());
-  diagonal_.resize(size);
-  for (int col = 0; col < size; ++col) {
-    diagonal_[col] = kkt_.outerIndexPtr()[col + 1] - 1;  // rows sorted, diagonal last
-  }
-  // Where W_t·A_ta·A_tb of a folded row lands (a ≤ b: column b, row a).
-  auto position = [this](int a, int b) {
-    const int* begin = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[b];
-    const int* end = kkt_.innerIndexPtr() + kkt_.outerIndexPtr()[b + 1];
-    return static_cast<int>(std::lower_bound(begin, end, a) - kkt_.innerIndexPtr());
-  };
-  folded_entries_.clear();
-  for (int t = 0; t < k_; ++t) {
-    if (kkt_index_[t] >= 0) continue;
-    const int begin = at_.outerIndexPtr()[t];
-    const int end = at_.outerIndexPtr()[t + 1];
-    for (int p = begin; p < end; ++p) {
-      for (int r = p; r < end; ++r) {
-        const int a = at_.innerIndexPtr()[p];
-        const int b = at_.innerIndexPtr()[r];
-        folded_entries_.push_back({position(std::min(a, b), std::max(a, b)), t,
-                                   at_.valuePtr()[p] * at_.valuePtr()[r]});
-      }
-    }
-  }
-  if (!ldl_.Analyze(size, kkt_.outerIndexPtr(), kkt_.innerIndexPtr(), error)) return false;
+  p_max_ = MaxAbsEntry(problem_.P);
+  std::vector<char> foldable(k_, 0);
+  for (int t = 0; t < k_; ++t) foldable[t] = !equality_[t];
+  kkt_.Build(qp_internal::ToCsc(problem_.P), qp_internal::ToCsc(at_), foldable, 0.0);
+  const int size = kkt_.size();
+  const qp_internal::Csc& kkt = kkt_.matrix();
+  if (!ldl_.Analyze(size, kkt.colptr.data(), kkt.rowind.data(), error)) return false;
 
-  // Starting point: x = 0, slacks at least 1 away from their bounds, unit multipliers.
+  // Starting point: x = 0, slacks at least 1 away from their bounds, unit multipliers;
+  // ShiftStart moves it after the first factorisation.
   x_ = VectorXd::Zero(n_);
   y_ = VectorXd::Zero(k_);
   s_lo_ = VectorXd::Ones(k_);
@@ -296,22 +227,21 @@ bool IpmRun::Factorize(std::string* error) {
     weight_[t] = w;
     d_true_[t] = 1.0 / w;
   }
-  double regularization_x = options_.primal_regularization;
+  double regularization_x = PrimalRegularization();
   double floor_y = 0.0;
   for (int attempt = 0;; ++attempt) {
-    double* values = kkt_.valuePtr();
-    std::copy(base_values_.begin(), base_values_.end(), values);
-    for (const FoldedEntry& e : folded_entries_) values[e.position] += weight_[e.row] * e.coefficient;
+    kkt_.AssembleFolded(weight_.data());
+    double* values = kkt_.values();
     double largest = 0.0;  // of the (1,1) block's diagonal
     for (int j = 0; j < n_; ++j) {
-      largest = std::max(largest, std::abs(values[diagonal_[j]]));
-      values[diagonal_[j]] += regularization_x;
+      largest = std::max(largest, std::abs(values[kkt_.DiagonalPosition(j)]));
+      values[kkt_.DiagonalPosition(j)] += regularization_x;
     }
     for (int t = 0; t < k_; ++t) {
-      const int index = kkt_index_[t];
+      const int index = kkt_.system_index()[t];
       if (index < 0) continue;
       const double d = equality_[t] ? options_.dual_regularization : d_true_[t];
-      values[diagonal_[index]] = -std::max(d, floor_y);
+      values[kkt_.DiagonalPosition(index)] = -std::max(d, floor_y);
     }
     if (ldl_.Factorize(values, error)) return true;
     if (attempt == 3) return false;
@@ -338,7 +268,7 @@ void IpmRun::SolveRefined(VectorXd* rhs) {
     const auto zx = rhs->head(n_);
     row_work_.noalias() = a_ * zx;
     for (int t = 0; t < k_; ++t) {
-      const int index = kkt_index_[t];
+      const int index = kkt_.system_index()[t];
       if (index < 0) {
         row_work_[t] *= weight_[t];  // folded: W_t·A_t z_x
       } else {
@@ -361,7 +291,7 @@ void IpmRun::Direction(const VectorXd& c_lo, const VectorXd& c_hi) {
   // one moves Aᵀ(g + W A dx) into the first block, i.e. −A_tᵀg_t onto its right-hand side.
   row_work_.setZero();
   for (int t = 0; t < k_; ++t) {
-    const int index = kkt_index_[t];
+    const int index = kkt_.system_index()[t];
     if (equality_[t]) {
       rhs_[index] = -r_eq_[t];
       continue;
@@ -381,7 +311,7 @@ void IpmRun::Direction(const VectorXd& c_lo, const VectorXd& c_hi) {
   adx_.noalias() = a_ * dx_;
   for (int t = 0; t < k_; ++t) {
     if (equality_[t]) {
-      dy_[t] = rhs_[kkt_index_[t]];
+      dy_[t] = rhs_[kkt_.system_index()[t]];
       continue;
     }
     ds_lo_[t] = dz_lo_[t] = ds_hi_[t] = dz_hi_[t] = 0.0;
@@ -397,16 +327,38 @@ void IpmRun::Direction(const VectorXd& c_lo, const VectorXd& c_hi) {
   }
 }
 
-double IpmRun::MaxStep() const {
+double IpmRun::MaxStep(const VectorXd& v_lo, const VectorXd& dv_lo, const VectorXd& v_hi,
+                       const VectorXd& dv_hi) const {
   double alpha = 1.0;
-  auto limit = [&alpha](double v, double dv) {
-    if (dv < 0.0) alpha = std::min(alpha, -v / dv);
-  };
   for (int t = 0; t < k_; ++t) {
-    if (has_lo_[t]) limit(s_lo_[t], ds_lo_[t]), limit(z_lo_[t], dz_lo_[t]);
-    if (has_hi_[t]) limit(s_hi_[t], ds_hi_[t]), limit(z_hi_[t], dz_hi_[t]);
+    if (has_lo_[t] && dv_lo[t] < 0.0) alpha = std::min(alpha, -v_lo[t] / dv_lo[t]);
+    if (has_hi_[t] && dv_hi[t] < 0.0) alpha = std::min(alpha, -v_hi[t] / dv_hi[t]);
   }
   return alpha;
+}
+
+double IpmRun::PrimalRegularization() const {
+  const double scale = p_max_ > 0.0 ? std::min(1.0, p_max_) : 1.0;
+  return std::max(kMinPrimalRegularization, options_.primal_regularization * scale);
+}
+
+void IpmRun::ShiftStart() {
+  x_ += dx_;
+  for (int t = 0; t < k_; ++t) {
+    if (equality_[t]) {
+      y_[t] += dy_[t];
+      continue;
+    }
+    if (has_lo_[t]) {
+      s_lo_[t] = std::max(1.0, std::abs(s_lo_[t] + ds_lo_[t]));
+      z_lo_[t] = std::max(1.0, std::abs(z_lo_[t] + dz_lo_[t]));
+    }
+    if (has_hi_[t]) {
+      s_hi_[t] = std::max(1.0, std::abs(s_hi_[t] + ds_hi_[t]));
+      z_hi_[t] = std::max(1.0, std::abs(z_hi_[t] + dz_hi_[t]));
+    }
+    y_[t] = z_hi_[t] - z_lo_[t];
+  }
 }
 
 void IpmRun::FullMultipliers(const VectorXd& y_rows, VectorXd* y) const {
@@ -427,17 +379,7 @@ bool IpmRun::PrimalInfeasible() {
     const double norm = InfNorm(direction);
     if (!(norm > 0.0)) return false;
     const double eps = options_.eps_prim_inf;
-    double support = 0.0;
-    for (int t = 0; t < k_; ++t) {
-      const double dy = direction[t] / norm;
-      if (dy > 0.0) {
-        if (!std::isfinite(hi_[t])) return false;
-        support += hi_[t] * dy;
-      } else if (dy < 0.0) {
-        if (!std::isfinite(lo_[t])) return false;
-        support += lo_[t] * dy;
-      }
-    }
+    const double support = qp_internal::BoxSupport(direction, norm, lo_, hi_);
     if (!(support <= -eps)) return false;
     return InfNorm(at_ * direction) / norm <= eps;
   };
@@ -460,12 +402,7 @@ bool IpmRun::DualInfeasible() {
     const VectorXd dx = direction / norm;
     if (!(problem_.q.dot(dx) <= -eps)) return false;
     if (!(InfNorm(problem_.P.selfadjointView<Eigen::Upper>() * dx) <= flat)) return false;
-    const VectorXd adx = a_ * dx;
-    for (int t = 0; t < k_; ++t) {
-      if (std::isfinite(hi_[t]) && adx[t] > eps) return false;
-      if (std::isfinite(lo_[t]) && adx[t] < -eps) return false;
-    }
-    return true;
+    return qp_internal::WithinRecessionCone(a_ * dx, lo_, hi_, eps);
   };
   return certifies(x_) || certifies(dx_);
 }
@@ -595,12 +532,25 @@ QpSolution IpmRun::Run() {
       c_hi_[t] = has_hi_[t] ? s_hi_[t] * z_hi_[t] : 0.0;
     }
     Direction(c_lo_, c_hi_);
-    double alpha = MaxStep();
+    if (iter == 0 && sides_ > 0) {
+      // The first factorisation places the start instead of taking a step.
+      ShiftStart();
+      continue;
+    }
+    // μ_aff from the separate primal and dual affine step lengths (Mehrotra 1992; Nocedal &
+    // Wright (14.32)); the step itself is common, P couples x to the dual residual.
+    const double alpha_p = MaxPrimalStep();
+    const double alpha_d = MaxDualStep();
+    double alpha = std::min(alpha_p, alpha_d);
     if (sides_ > 0) {
       double mu_affine = 0.0;
       for (int t = 0; t < k_; ++t) {
-        if (has_lo_[t]) mu_affine += (s_lo_[t] + alpha * ds_lo_[t]) * (z_lo_[t] + alpha * dz_lo_[t]);
-        if (has_hi_[t]) mu_affine += (s_hi_[t] + alpha * ds_hi_[t]) * (z_hi_[t] + alpha * dz_hi_[t]);
+        if (has_lo_[t]) {
+          mu_affine += (s_lo_[t] + alpha_p * ds_lo_[t]) * (z_lo_[t] + alpha_d * dz_lo_[t]);
+        }
+        if (has_hi_[t]) {
+          mu_affine += (s_hi_[t] + alpha_p * ds_hi_[t]) * (z_hi_[t] + alpha_d * dz_hi_[t]);
+        }
       }
       mu_affine /= sides_;
       const double ratio = mu > 0.0 ? mu_affine / mu : 0.0;
@@ -611,7 +561,7 @@ QpSolution IpmRun::Run() {
         if (has_hi_[t]) c_hi_[t] += ds_hi_[t] * dz_hi_[t] - centering * mu;
       }
       Direction(c_lo_, c_hi_);
-      alpha = std::min(1.0, options_.step_fraction * MaxStep());
+      alpha = std::min(1.0, options_.step_fraction * std::min(MaxPrimalStep(), MaxDualStep()));
     }
     x_ += alpha * dx_;
     for (int t = 0; t < k_; ++t) {

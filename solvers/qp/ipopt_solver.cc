@@ -11,29 +11,10 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "solvers/qp/internal/ipopt_pass_through.h"
 #include "solvers/qp/qp_row_split.h"
 
 namespace trajlab {
-
-bool IpoptOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (!(tolerance_factor > 0.0 && tolerance_factor <= 1.0)) {
-    return fail("tolerance_factor must be in (0, 1]");
-  }
-  if (!(acceptable_factor >= 1.0) || !std::isfinite(acceptable_factor)) {
-    return fail("acceptable_factor must be a finite number >= 1");
-  }
-  if (mu_strategy != "monotone" && mu_strategy != "adaptive") {
-    return fail("mu_strategy must be \"monotone\" or \"adaptive\", not \"" + mu_strategy + "\"");
-  }
-  if (verbose_print_level < 0 || verbose_print_level > 12) {
-    return fail("verbose_print_level must be in 0..12");
-  }
-  return true;
-}
 
 namespace {
 
@@ -292,6 +273,14 @@ class IpoptQpSolver final : public QpSolver {
       solution.status = Status::kSolverError;
       solution.message = "ipopt rejected an option";
       return solution;
+    }
+    for (const auto& [option, text] : options_.ipopt_options) {  // the config's, last
+      std::string why;
+      if (!qp_internal::SetIpoptOption(*app, option, text, &why)) {
+        solution.status = Status::kInvalidInput;
+        solution.message = "ipopt options: " + why;
+        return solution;
+      }
     }
     // "" skips reading an ipopt.opt file from the working directory.
     if (app->Initialize("") != Ipopt::Solve_Succeeded) {

@@ -7,28 +7,10 @@
 
 #include <umfpack.h>
 
+#include "solvers/qp/internal/vector_norms.h"
 #include "solvers/qp/quasidefinite_ldl.h"
 
 namespace trajlab {
-
-bool KktSolverOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (equilibration_iterations < 0) return fail("equilibration_iterations must be >= 0");
-  if (!(regularization > 0.0) || !(regularization < 1.0)) {
-    return fail("regularization must be in (0, 1)");
-  }
-  if (max_refinement_steps < 0) return fail("max_refinement_steps must be >= 0");
-  if (!(refinement_tolerance > 0.0) || !std::isfinite(refinement_tolerance)) {
-    return fail("refinement_tolerance must be > 0");
-  }
-  if (!(stagnation_tolerance >= refinement_tolerance) || !(stagnation_tolerance < 1.0)) {
-    return fail("stagnation_tolerance must be in [refinement_tolerance, 1)");
-  }
-  return true;
-}
 
 QpCapabilities KktSolver::capabilities() const {
   QpCapabilities caps;
@@ -43,7 +25,7 @@ QpCapabilities KktSolver::capabilities() const {
 
 namespace {
 
-double InfNorm(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+using qp_internal::InfNorm;
 
 // K = [P Aᵀ; A 0] for the equality rows `rows` of A, stored in full (both triangles, sorted
 // rows, as UMFPACK wants) with every diagonal entry present (explicit zeros in the constraint

@@ -11,29 +11,10 @@
 #include <Eigen/QR>
 #include <nlopt.hpp>
 
+#include "solvers/qp/internal/nlopt_pass_through.h"
 #include "solvers/qp/qp_row_split.h"
 
 namespace trajlab {
-
-bool NloptOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (max_variables < 1 || max_variables > 2000) return fail("max_variables must be in 1..2000");
-  if (!(ftol_rel >= 0.0) || !(xtol_rel >= 0.0)) return fail("ftol_rel and xtol_rel must be >= 0");
-  if (ftol_rel == 0.0 && xtol_rel == 0.0) {
-    return fail("ftol_rel and xtol_rel cannot both be 0 (SLSQP would never stop)");
-  }
-  if (!(constraint_tolerance >= 0.0) || !std::isfinite(constraint_tolerance)) {
-    return fail("constraint_tolerance must be a finite number >= 0");
-  }
-  if (!(unbounded_objective < 0.0)) return fail("unbounded_objective must be negative");
-  if (!(active_tolerance > 0.0) || !std::isfinite(active_tolerance)) {
-    return fail("active_tolerance must be a finite number > 0");
-  }
-  return true;
-}
 
 namespace {
 
@@ -223,7 +204,9 @@ class NloptQpSolver final : public QpSolver {
       x[j] = std::clamp(x[j], split.x_lower[j], split.x_upper[j]);
     }
 
-    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+    nlopt::algorithm algorithm = nlopt::LD_SLSQP;  // IsValid checked the config's choice
+    qp_internal::NloptAlgorithmOf(options_.nlopt_options, &algorithm, nullptr);
+    nlopt::opt opt(algorithm, static_cast<unsigned>(n));
     opt.set_min_objective(&SlsqpData::Objective, &data);
     opt.set_lower_bounds(std::vector<double>(split.x_lower.data(), split.x_lower.data() + n));
     opt.set_upper_bounds(std::vector<double>(split.x_upper.data(), split.x_upper.data() + n));
@@ -240,6 +223,7 @@ class NloptQpSolver final : public QpSolver {
     opt.set_maxeval(settings.max_iter);
     if (settings.time_limit > 0.0) opt.set_maxtime(settings.time_limit);
     opt.set_stopval(options_.unbounded_objective);
+    qp_internal::ApplyNloptOptions(options_.nlopt_options, &opt, nullptr);  // the config's, last
 
     double f = 0.0;
     nlopt::result result = nlopt::FAILURE;

@@ -265,7 +265,7 @@ bool QpProblemFromJson(const std::string& text, QpProblem* problem, std::string*
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double's range
     if (error) *error = std::string("not valid JSON: ") + e.what();
     return false;
   }

@@ -11,16 +11,24 @@
 
 namespace trajlab {
 
-const Registry<QpSolver>& QpSolverRegistry() {
-  static const Registry<QpSolver> registry(
-      "QP backend", {
-                        {"admm", [] { return std::make_unique<AdmmSolver>(); }},
-                        {"ipm", [] { return std::make_unique<IpmSolver>(); }},
-                        {"ipopt", [] { return MakeIpoptSolver(); }},
-                        {"nlopt", [] { return MakeNloptSolver(); }},
-                        {"ceres", [] { return MakeCeresSolver(); }},
-                        {"kkt", [] { return std::make_unique<KktSolver>(); }},
-                    });
+// Each factory reads its backend's own keys (the reader beside its Options struct).
+Registry<QpSolver>& QpSolverRegistry() {
+  static Registry<QpSolver> registry(
+      "QP backend",
+      {
+          {"admm", "trajlab's OSQP-style ADMM (docs/qp.md)",
+           [](ConfigReader& r) { return std::make_unique<AdmmSolver>(ReadAdmmOptions(r)); }},
+          {"ipm", "trajlab's primal-dual interior point (docs/qp_ipm.md)",
+           [](ConfigReader& r) { return std::make_unique<IpmSolver>(ReadIpmOptions(r)); }},
+          {"ipopt", "Ipopt interior point (docs/qp_backends.md)",
+           [](ConfigReader& r) { return MakeIpoptSolver(ReadIpoptOptions(r)); }},
+          {"nlopt", "NLopt SLSQP (docs/qp_backends.md)",
+           [](ConfigReader& r) { return MakeNloptSolver(ReadNloptOptions(r)); }},
+          {"ceres", "Ceres augmented Lagrangian (docs/qp_backends.md)",
+           [](ConfigReader& r) { return MakeCeresSolver(ReadCeresOptions(r)); }},
+          {"kkt", "direct KKT solve, equality-only QPs (docs/trajectories.md)",
+           [](ConfigReader& r) { return std::make_unique<KktSolver>(ReadKktSolverOptions(r)); }},
+      });
   return registry;
 }
 

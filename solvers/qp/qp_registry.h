@@ -8,7 +8,9 @@
 
 namespace trajlab {
 
-// Every backend built into this binary, each created with its default options.
-const Registry<QpSolver>& QpSolverRegistry();
+// Every backend built into this binary. Each entry's factory reads the backend's own keys
+// (qp[admm], qp[ipm], ...) through the reader beside its Options struct (admm_options.h, ...);
+// the shared QpSettings are read by ReadQpSettings (qp_settings.h).
+Registry<QpSolver>& QpSolverRegistry();
 
 }  // namespace trajlab

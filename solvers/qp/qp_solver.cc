@@ -6,25 +6,14 @@
 #include <sstream>
 
 #include "core/stopwatch.h"
+#include "solvers/qp/internal/vector_norms.h"
+#include "solvers/qp/convexity_check.h"
 
 namespace trajlab {
 
-bool QpSettings::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
-    return false;
-  };
-  if (!(eps_abs >= 0.0) || !std::isfinite(eps_abs)) return fail("eps_abs must be >= 0");
-  if (!(eps_rel >= 0.0) || !std::isfinite(eps_rel)) return fail("eps_rel must be >= 0");
-  if (eps_abs == 0.0 && eps_rel == 0.0) return fail("eps_abs and eps_rel cannot both be 0");
-  if (max_iter <= 0) return fail("max_iter must be positive");
-  if (!(time_limit >= 0.0)) return fail("time_limit must be >= 0 seconds (0 = none)");
-  return true;
-}
-
 namespace {
 
-double InfNorm(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+using qp_internal::InfNorm;
 
 // The residuals and the magnitudes their tolerances scale with, from one pass of products.
 struct Evaluation {
@@ -118,6 +107,10 @@ QpSolution QpSolver::Solve(const QpProblem& problem, const QpSettings& settings)
   if (!settings.IsValid(&why)) return finish(Status::kInvalidInput, "QP settings: " + why);
   why = ValidateQpProblem(problem);
   if (!why.empty()) return finish(Status::kInvalidInput, "QP problem: " + why);
+  // Every backend assumes a convex QP; P is symmetric here, so its upper triangle is P.
+  if (!IsPositiveSemidefinite(problem.P, &why)) {
+    return finish(Status::kInvalidInput, "P is not positive semidefinite: " + why);
+  }
   if (settings.warm_start) {
     if (settings.x0.size() != 0 && settings.x0.size() != problem.num_variables()) {
       return finish(Status::kInvalidInput, "warm start x0 has the wrong size");

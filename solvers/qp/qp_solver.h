@@ -11,23 +11,9 @@
 
 #include "core/status.h"
 #include "solvers/qp/qp_problem.h"
+#include "solvers/qp/qp_settings.h"
 
 namespace trajlab {
-
-// Settings shared by every backend; each backend maps them onto its own options.
-struct QpSettings {
-  double eps_abs = 1e-6;     // absolute tolerance on primal and dual residuals
-  double eps_rel = 1e-6;     // relative tolerance (scaled by the problem's magnitudes)
-  int max_iter = 10000;      // iteration limit (outer iterations for iterative backends)
-  double time_limit = 0.0;   // seconds; 0 means no limit
-  bool verbose = false;      // let the backend print its own log
-  bool warm_start = false;   // use x0 / y0 when given
-  Eigen::VectorXd x0;        // optional primal warm start (size n)
-  Eigen::VectorXd y0;        // optional dual warm start (size m)
-
-  // Returns false and says why when a value is out of range.
-  bool IsValid(std::string* why) const;
-};
 
 // Residuals computed by trajlab from (x, y) alone, for every backend alike (qpbenchmark
 // definitions, dual sign convention of OSQP: stationarity Px + q + Aᵀy = 0, y ≥ 0 on

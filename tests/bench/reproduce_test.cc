@@ -164,7 +164,7 @@ TEST(ReproduceConfigTest, EnvironmentsAreThePapersStandIns) {
   EXPECT_DOUBLE_EQ(config.planner.robot.limits.a_max, 0.25);
   EXPECT_EQ(config.planner.timealloc.type, "trapezoidal");
   EXPECT_EQ(config.uniform.timealloc.type, "uniform");
-  EXPECT_EQ(config.min_snap.formulation.type, FormulationType::kMinSnap);
+  EXPECT_EQ(config.min_snap.formulation.type, "min_snap");
   EXPECT_FALSE(config.min_snap.corridor.enabled());
 }
 
@@ -325,9 +325,14 @@ void TrajectoryIsContinuousToJerk(const std::string& param) {
 
 // Claim (6a): the trapezoidal allocation's trajectory has the lower snap energy, recomputed
 // here by Gauss-Legendre quadrature (5 points per segment are exact for the squared snap of
-// degree-7 segments). 6b (duration) is not confirmed: not asserted.
+// degree-7 segments). Confirmed on the simple home. NOT confirmed on the complex one since the
+// exact footprint inflation (issue 19): uniform needs one more time-scaling retry (5 against
+// 4, its durations ×1.5 longer: 633.7 s against 427.5 s) and snap scales as T^-7, so its
+// energy is lower (1.5e-07 against 1.8e-06 m²/s⁷); the test asserts that measured truth, the
+// claims table reports FAIL (docs/reproduction.md). 6b (duration) is not asserted.
 void TrapezoidalHasLowerSnapEnergy(const std::string& param) {
-  EXPECT_TRUE(Claim("6a", param).pass) << Claim("6a", param).measured;
+  const bool confirmed = param != "complex";
+  EXPECT_EQ(Claim("6a", param).pass, confirmed) << Claim("6a", param).measured;
   auto energy = [](const PolynomialTrajectory& t) {
     std::vector<double> x, w;
     GaussLegendreUnit(5, &x, &w);
@@ -345,7 +350,13 @@ void TrapezoidalHasLowerSnapEnergy(const std::string& param) {
   const double uniform = energy(run.uniform.trajectory);
   EXPECT_NEAR(trapezoidal, Claim("6a", param).values["trapezoidal_snap_energy"].get<double>(),
               1e-9 * trapezoidal);
-  EXPECT_LT(trapezoidal, uniform);
+  EXPECT_NEAR(uniform, Claim("6a", param).values["uniform_snap_energy"].get<double>(),
+              1e-9 * uniform);
+  if (confirmed) {
+    EXPECT_LT(trapezoidal, uniform);
+  } else {
+    EXPECT_GT(trapezoidal, uniform);
+  }
 }
 
 // Claim (5), complex environment (on the simple one the §2.2 trajectory stays within a cell of

@@ -18,87 +18,16 @@
 #include "bench/runner/query_sampler.h"
 #include "bench/runner/run_row.h"
 #include "bench/runner/suite.h"
-#include "core/pipeline/pipeline.h"
-#include "core/pipeline/plan_json.h"
-#include "core/pipeline/stage_options.h"
+#include "bench/pipeline/pipeline.h"
+#include "bench/pipeline/plan_json.h"
+#include "bench/pipeline/stage_options.h"
+#include "tests/bench/sweep_test_support.h"
 #include "tests/core/temp_dir.h"
 
 namespace trajlab {
 namespace {
 
-using nlohmann::json;
-const std::string kSourceDir = TRAJLAB_SOURCE_DIR;
-
-// 2 small generated homes × 3 random queries; the variants are given by the test.
-std::string SmallSuite(const std::string& variants, const std::string& seeds = "[1, 2]",
-                       int queries = 3) {
-  return "name: small\n"
-         "maps:\n"
-         "  - name: flat\n"
-         "    generator: {width_m: 6, height_m: 5, rooms_x: 2, rooms_y: 1, obstacle_count: 4}\n"
-         "    seeds: " + seeds + "\n"
-         "queries:\n"
-         "  random: {count: " + std::to_string(queries) + ", seed: 11, min_distance: 2.0}\n"
-         "variants:\n" + variants;
-}
-
-std::string Variant(const std::string& config, const std::string& extra = "") {
-  return "  - {config: " + kSourceDir + "/configs/" + config + extra + "}\n";
-}
-
-const std::string kTwoVariants =
-    Variant("paper.yaml") + Variant("ablations/uniform_timealloc.yaml");
-
-int Bench(const std::string& suite, const std::string& out_dir, int jobs, bool resume,
-          std::string* log = nullptr, const std::string& filter = "") {
-  BenchArgs args;
-  args.suite = suite;
-  args.out_dir = out_dir;
-  args.jobs = jobs;
-  args.resume = resume;
-  args.filter = filter;
-  std::ostringstream out, err;
-  const int code = RunBenchCommand(args, out, err);
-  if (log) *log = out.str() + err.str();
-  return code;
-}
-
-std::vector<std::string> Lines(const std::string& path) {
-  std::vector<std::string> lines;
-  std::istringstream in(ReadBytes(path));
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-// Rows by run id, parsed by the test (nlohmann directly), failing on a duplicate id.
-std::map<std::string, json> Rows(const std::string& dir) {
-  std::map<std::string, json> rows;
-  for (const std::string& line : Lines(dir + "/runs.jsonl")) {
-    json row = json::parse(line);
-    const std::string id = row["run_id"];
-    EXPECT_EQ(rows.count(id), 0u) << "duplicate row " << id;
-    rows[id] = row;
-  }
-  return rows;
-}
-
-// The fields that measure wall-clock time or the date, by the test's own list.
-bool TestTimingKey(const std::string& key) {
-  auto ends = [&](const std::string& s) {
-    return key.size() >= s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0;
-  };
-  return key == "total_time_s" || key == "qp.solve_time_s" || key == "map.prepare_time_s" ||
-         key == "meta.date" || (key.rfind("stages.", 0) == 0 && ends(".time_s"));
-}
-
-json WithoutTiming(const json& row) {
-  json flat = FlattenJson(row);
-  for (auto it = flat.begin(); it != flat.end();) {
-    EXPECT_EQ(IsTimingKey(it.key()), TestTimingKey(it.key())) << it.key();
-    it = TestTimingKey(it.key()) ? flat.erase(it) : std::next(it);
-  }
-  return flat;
-}
+using namespace sweep_test;
 
 std::map<std::string, std::map<std::string, std::string>> ReadCsv(const std::string& path) {
   std::map<std::string, std::map<std::string, std::string>> table;

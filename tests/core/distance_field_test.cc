@@ -327,7 +327,7 @@ TEST(Inflation, EqualsBruteForceDiscTest) {
     const int h = static_cast<int>(rng.UniformInt(1, 25));
     const GridMap map = RandomMap(w, h, 0.15 * rng.UniformUnit(), 0.05, &rng);
     const double radius = 0.4 * rng.UniformUnit();
-    const GridMap inflated = InflateObstacles(map, radius);
+    const GridMap inflated = InflateObstacles(map, radius, InflationCriterion::kCellCentres);
     EXPECT_EQ(inflated.cells(), BruteInflate(map, radius).cells()) << "trial " << trial;
     // Unknown cells stay unknown; nothing blocked becomes free.
     for (std::size_t i = 0; i < map.size(); ++i) {
@@ -342,7 +342,7 @@ TEST(Inflation, DecimalRadiusIncludesCellsAtExactlyThatDistance) {
   // 0.15 / 0.05 is 2.9999999999999996 in binary; the cell 3 cells away must be inflated.
   GridMap map(11, 11, 0.05, Eigen::Vector2d::Zero());
   map.Set({5, 5}, Occupancy::kOccupied);
-  const GridMap inflated = InflateObstacles(map, 0.15);
+  const GridMap inflated = InflateObstacles(map, 0.15, InflationCriterion::kCellCentres);
   EXPECT_EQ(inflated.At({8, 5}), Occupancy::kOccupied);
   EXPECT_EQ(inflated.At({5, 2}), Occupancy::kOccupied);
   EXPECT_EQ(inflated.At({9, 5}), Occupancy::kFree);

@@ -1,5 +1,6 @@
 #include "core/grid_map.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -21,6 +22,34 @@ TEST(GridMap, WorldCellRoundTrip) {
   EXPECT_FALSE(map.ContainsWorld(Eigen::Vector2d(-1.0001, 2.0)));
   EXPECT_FALSE(map.ContainsWorld(map.MaxCorner()));
   EXPECT_EQ(map.CellOf(map.Index(c)), c);
+}
+
+// Issue 19, found 1: floor((5.7 + 12.5) / 0.05) = 363 but cell 363's upper border is
+// −12.5 + 364·0.05 = 5.699999999999999 < 5.7, so the point fell outside its own cell's box.
+TEST(GridMap, WorldToCellAgreesWithTheBordersExactly) {
+  const GridMap map(600, 600, 0.05, Eigen::Vector2d(-12.5, -12.5));
+  const Cell c = map.WorldToCell(Eigen::Vector2d(5.7, 5.7));
+  EXPECT_LE(map.Border(0, c.x), 5.7);
+  EXPECT_LT(5.7, map.Border(0, c.x + 1));
+  // Every decimal coordinate with two digits on a range of maps: the cell's own borders
+  // bracket the point (independent truth: the definition of the cell, half-open).
+  for (const double origin : {-12.5, -10.0, -0.3, 0.0, 1.7, 3.1}) {
+    for (const double resolution : {0.05, 0.1, 0.025, 0.03}) {
+      const GridMap m(4000, 4000, resolution, Eigen::Vector2d(origin, origin));
+      for (int k = 0; k < 4000; ++k) {
+        const double p = origin + k / 100.0;  // typed as a two-digit decimal
+        const Cell cell = m.WorldToCell(Eigen::Vector2d(p, p));
+        ASSERT_LE(m.Border(0, cell.x), p) << origin << " " << resolution << " " << p;
+        ASSERT_LT(p, m.Border(0, cell.x + 1)) << origin << " " << resolution << " " << p;
+        ASSERT_LE(m.Border(1, cell.y), p);
+        ASSERT_LT(p, m.Border(1, cell.y + 1));
+      }
+    }
+  }
+  // Far and non-finite points are outside, without undefined behaviour.
+  EXPECT_FALSE(map.ContainsWorld(Eigen::Vector2d(1e300, 0.0)));
+  EXPECT_FALSE(map.ContainsWorld(Eigen::Vector2d(-1e300, 0.0)));
+  EXPECT_FALSE(map.InBounds(map.WorldToCell(Eigen::Vector2d(NAN, 0.0))));
 }
 
 TEST(GridMap, BoundsAndOccupancy) {

@@ -212,7 +212,8 @@ TEST(HomeGenerator, FreeSpaceConnectedForPointAndRobot) {
       const HomeGeneratorResult result = GenerateHome(options);
       ASSERT_EQ(result.status, Status::kSuccess) << result.message;
       EXPECT_TRUE(FreeSpaceIsOneRegion(result.home.map)) << "seed " << seed;
-      EXPECT_TRUE(FreeSpaceIsOneRegion(InflateObstacles(result.home.map, options.robot_radius_m)))
+      EXPECT_TRUE(FreeSpaceIsOneRegion(InflateObstacles(result.home.map, options.robot_radius_m,
+                                                        InflationCriterion::kCellCentres)))
           << "seed " << seed;
     }
   }

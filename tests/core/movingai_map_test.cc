@@ -246,6 +246,10 @@ TEST(MovingAiMap, MalformedMapsGiveSpecificErrors) {
        {"ends after 2 of 3 map rows"}},
       {"extra rows", "type octile\nheight 1\nwidth 2\nmap\n..\n..\n", Status::kInvalidInput,
        {":6: ", "expected the end of the file after 1 map rows"}},
+      // Issue 19, found 6: 65 536² cells pass the side limits but not the cell limit (10⁸),
+      // which is checked before the grid is allocated.
+      {"too many cells", "type octile\nheight 65536\nwidth 65536\nmap\n", Status::kInvalidInput,
+       {":4: ", "65536 x 65536 = 4294967296 cells, above the limit of 100000000 cells (max_cells)"}},
   };
   for (const BadInput& bad : cases) ExpectMapError(bad, false);
 }

@@ -300,6 +300,22 @@ std::string YamlWithLine(const std::string& key, const std::string& replacement)
   return yaml.replace(start, end - start, replacement);
 }
 
+TEST(RosMap, MapsAboveTheCellLimitAreRejectedNamingTheKey) {
+  TempDir dir;
+  dir.Write("tiny.pgm", SmallP5());
+  const std::string path = dir.Write("tiny.yaml", GoodYaml());
+  const ReadResult<GridMap> fits = ReadRosMap(path);
+  ASSERT_TRUE(fits.ok()) << fits.message;
+  RosMapOptions options;
+  options.max_cells = static_cast<std::int64_t>(fits.value.size()) - 1;
+  const ReadResult<GridMap> r = ReadRosMap(path, options);
+  EXPECT_EQ(r.status, Status::kInvalidInput);
+  ExpectContains(r.message, {"cells, above the limit of " + std::to_string(options.max_cells) +
+                                 " cells (max_cells)"});
+  options.max_cells = static_cast<std::int64_t>(fits.value.size());
+  EXPECT_TRUE(ReadRosMap(path, options).ok());
+}
+
 TEST(RosMap, MissingKeysAreNamed) {
   TempDir dir;
   dir.Write("tiny.pgm", SmallP5());
@@ -326,7 +342,16 @@ TEST(RosMap, MalformedYamlGivesSpecificErrors) {
       {"resolution not a number", YamlWithLine("resolution", "resolution: \"abc\""),
        Status::kInvalidInput, {":2:13: ", "key 'resolution' must be a finite number", "'abc'"}},
       {"resolution negative", YamlWithLine("resolution", "resolution: -0.05"),
-       Status::kInvalidInput, {":2:", "must be > 0"}},
+       Status::kInvalidInput, {":2:", "must be between 1e-06 and 1000 metres per cell"}},
+      // Issue 19, found 6: what no map can be.
+      {"resolution 1e-300", YamlWithLine("resolution", "resolution: 1e-300"),
+       Status::kInvalidInput, {":2:13: ", "key 'resolution' must be between 1e-06 and 1000", "'1e-300'"}},
+      {"resolution 1e4", YamlWithLine("resolution", "resolution: 1e4"),
+       Status::kInvalidInput, {":2:", "key 'resolution'", "'1e4'"}},
+      {"origin 1e308", YamlWithLine("origin", "origin: [1e308, -2.0, 0.0]"),
+       Status::kInvalidInput, {":3:", "key 'origin' must have |x|, |y| <= 1e+08 m", "origin[0] = '1e308'"}},
+      {"origin y -1e9", YamlWithLine("origin", "origin: [0.0, -1e9, 0.0]"),
+       Status::kInvalidInput, {":3:", "origin[1] = '-1e9'"}},
       {"resolution a list", YamlWithLine("resolution", "resolution: [1, 2]"),
        Status::kInvalidInput, {":2:", "found a list of 2"}},
       {"origin with 2 entries", YamlWithLine("origin", "origin: [-1.0, -2.0]"),

@@ -1002,7 +1002,7 @@ void ExpectAccepted(const CorridorTrajectoryResult& result, const Pipeline& plan
 //    jerk jumps, seen on home 49/2). Ipopt may end `approximate` (its own dual criterion
 //    met, trajlab's re-check not) with a point primal feasible to 1e-6: the trajectory
 //    checks then decide;
-//  - admm (polishing on, eps 1e-8 as in configs/paper.yaml, default 10 000 iterations):
+//  - admm (polishing on, eps 1e-8, max_iter 50 000 = configs/paper.yaml's qp.max_iter):
 //    whenever it reports success, every acceptance check and ipopt's objective to 1e-3;
 //    otherwise only iteration_limit is an acceptable answer, and it is REQUIRED to succeed
 //    when T_max/T_min ≤ 8. Why the rule: the snap cost of segment j scales as T_j^(−7), so
@@ -1066,6 +1066,10 @@ CaseOutcome SolveAndCheck(const Pipeline& plan, const GridMap& map, const Kinema
   const AdmmSolver admm(admm_options);
   QpSettings admm_settings;
   admm_settings.eps_abs = admm_settings.eps_rel = 1e-8;
+  // The project's own admm budget (configs/paper.yaml, qp.max_iter): with exact footprint
+  // inflation the corridors are narrower and two well-conditioned cases (spread <= 8) need
+  // more than the default 10 000 iterations.
+  admm_settings.max_iter = 50000;
   const CorridorTrajectoryResult admm_result =
       CorridorTrajectoryOptimizer(admm, admm_settings, CorridorTrajectoryOptimizerOptions{})
           .Optimize(plan.corridor, plan.start, plan.goal, durations, limits);

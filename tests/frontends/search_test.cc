@@ -25,7 +25,8 @@ namespace trajlab {
 namespace {
 
 const std::vector<std::string> kGridSearches = {"astar", "dijkstra", "jps"};
-const std::vector<std::string> kAllSearches = {"astar", "dijkstra", "jps", "theta_star"};
+// Every registered search: a type added to the registry is tested by every test below.
+const std::vector<std::string> kAllSearches = PathSearchRegistry().Names();
 
 std::unique_ptr<PathSearch> MakeSearch(const std::string& name, int connectivity = 8) {
   std::unique_ptr<PathSearch> search = PathSearchRegistry().Create(name);
@@ -554,7 +555,10 @@ TEST(PathSearchContract, LengthUsesResolution) {
 }
 
 TEST(SearchRegistry, ListsEveryAlgorithmAndRejectsUnknownNames) {
-  EXPECT_EQ(PathSearchRegistry().Names(), kAllSearches);
+  // The paper's search and the ablations' are built in (others may be added).
+  for (const std::string& name : {"astar", "dijkstra", "jps", "theta_star"}) {
+    EXPECT_TRUE(PathSearchRegistry().Contains(name)) << name;
+  }
   for (const std::string& name : kAllSearches) {
     EXPECT_EQ(PathSearchRegistry().Create(name)->name(), name);
   }
@@ -562,9 +566,12 @@ TEST(SearchRegistry, ListsEveryAlgorithmAndRejectsUnknownNames) {
     PathSearchRegistry().Create("bfs");
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("astar, dijkstra, jps, theta_star"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("available: " + PathSearchRegistry().NameList()),
+              std::string::npos);
   }
-  EXPECT_EQ(PathSimplifierRegistry().Names(), (std::vector<std::string>{"line_of_sight", "none"}));
+  for (const std::string& name : {"line_of_sight", "none"}) {
+    EXPECT_TRUE(PathSimplifierRegistry().Contains(name)) << name;
+  }
 }
 
 // ---------------------------------------------------------------- line of sight

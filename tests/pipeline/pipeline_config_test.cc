@@ -10,13 +10,27 @@
 #include <gtest/gtest.h>
 
 #include "bench/commands/config_command.h"
+#include "bench/pipeline/pipeline_config.h"
 #include "core/config/config_value.h"
-#include "core/pipeline/pipeline_config.h"
+#include "frontends/corridor/box_inflation.h"
+#include "solvers/formulation/min_snap_formulation.h"
+#include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ipm_solver.h"
+#include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/qp_registry.h"
 #include "tests/core/temp_dir.h"
+#include "timealloc/refine_allocator.h"
 
 namespace trajlab {
 namespace {
+
+// The options of a configured instance of concrete type `Type` (throws for another type).
+template <typename Type, typename Interface>
+auto OptionsOf(const std::unique_ptr<Interface>& instance) {
+  const Type* typed = dynamic_cast<const Type*>(instance.get());
+  if (typed == nullptr) throw std::logic_error("the instance is not of the expected type");
+  return typed->options();
+}
 
 const std::string kSourceDir = TRAJLAB_SOURCE_DIR;
 
@@ -63,12 +77,14 @@ TEST(PipelineConfig, BaseConfigParsesWithDefaults) {
   EXPECT_EQ(c.name, "test");
   EXPECT_EQ(c.search.type, "astar");
   EXPECT_EQ(c.search.options.connectivity, 8);
-  EXPECT_EQ(c.corridor.box_inflation.max_half_size, 2.0);
-  EXPECT_EQ(c.corridor.box_inflation.min_overlap, 0.15);
-  EXPECT_EQ(c.formulation.type, FormulationType::kBezierCorridor);
-  EXPECT_EQ(c.formulation.degree(), 7);
-  EXPECT_EQ(c.formulation.derivative_order(), 4);
-  EXPECT_EQ(c.formulation.continuity_order(), 3);
+  const BoxInflationOptions box = OptionsOf<BoxInflationCorridor>(CreateCorridorGenerator(c.corridor));
+  EXPECT_EQ(box.max_half_size, 2.0);
+  EXPECT_EQ(box.min_overlap, 0.15);
+  EXPECT_EQ(c.formulation.type, "bezier_corridor");
+  const FormulationTraits traits = CreateFormulation(c.formulation)->traits();
+  EXPECT_EQ(traits.degree, 7);
+  EXPECT_EQ(traits.derivative_order, 4);
+  EXPECT_EQ(traits.continuity_order, 3);
   EXPECT_EQ(c.qp.type, "admm");
   EXPECT_EQ(c.qp.settings.eps_abs, 1e-6);
   EXPECT_EQ(c.map.unknown, UnknownPolicy::kOccupied);
@@ -109,11 +125,12 @@ TEST(PipelineConfig, UnknownKeyNamesFileLineAndAllowedKeys) {
   const std::string text = std::string(kBase) + "verification:\n  sample_spacing: 0.001\n  spacing: 1\n";
   EXPECT_EQ(ErrorOf([&] { ReadPipelineConfig(ParseConfigText(text, "cfg.yaml")); }),
             "cfg.yaml:20:12: unknown key 'spacing' in verification; allowed: boundary_tolerance, "
-            "continuity_order, continuity_tolerance, corridor_tolerance, limit_tolerance, "
+            "continuity_order, continuity_tolerance, corridor_tolerance, footprint_tolerance, "
+            "limit_tolerance, "
             "max_samples, min_clearance, sample_spacing, sampled");
   EXPECT_EQ(ErrorOfEdited("name: test\n", "name: test\nserch: {type: astar}\n"),
             "cfg.yaml:2:8: unknown section 'serch'; allowed: name, map, robot, search, simplify, "
-            "corridor, timealloc, formulation, qp, verification, metrics");
+            "corridor, timealloc, formulation, qp, timeopt, verification, metrics");
   // Nested maps are checked too.
   EXPECT_EQ(ErrorOfEdited("  type: bezier_corridor\n",
                           "  type: bezier_corridor\n  time_scaling_retry: {factor: 2, tries: 3}\n"),
@@ -180,20 +197,25 @@ TEST(PipelineConfig, StageCombinationsThatCannotWork) {
   text.replace(text.find("  type: bezier_corridor\n"), 24, "  type: min_snap\n  minimize: jerk\n  degree: 5\n");
   text.replace(text.find("  type: admm\n"), 13, "  type: kkt\n  max_refinement_steps: 7\n");
   const PipelineConfig c = ReadPipelineConfig(ParseConfigText(text, "cfg.yaml"));
-  EXPECT_EQ(c.formulation.type, FormulationType::kMinSnap);
-  EXPECT_EQ(c.formulation.min_snap.derivative_order, 3);
-  EXPECT_EQ(c.formulation.min_snap.degree, 5);
-  EXPECT_EQ(c.formulation.continuity_order(), 4);  // 2k − 2
-  EXPECT_EQ(c.qp.kkt.max_refinement_steps, 7);
+  EXPECT_EQ(c.formulation.type, "min_snap");
+  const MinSnapOptions min_snap =
+      OptionsOf<MinSnapTrajectoryFormulation>(CreateFormulation(c.formulation));
+  EXPECT_EQ(min_snap.derivative_order, 3);
+  EXPECT_EQ(min_snap.degree, 5);
+  EXPECT_EQ(CreateFormulation(c.formulation)->traits().continuity_order, 4);  // 2k − 2
+  EXPECT_EQ(OptionsOf<KktSolver>(CreateQpSolver(c.qp)).max_refinement_steps, 7);
 
   // So do those of ipm and ceres, and an out-of-range one names its range.
   std::string ipm = kBase;
   ipm.replace(ipm.find("  type: admm\n"), 13, "  type: ipm\n  stall_iterations: 12\n");
-  EXPECT_EQ(ReadPipelineConfig(ParseConfigText(ipm, "cfg.yaml")).qp.ipm.stall_iterations, 12);
+  EXPECT_EQ(
+      OptionsOf<IpmSolver>(CreateQpSolver(ReadPipelineConfig(ParseConfigText(ipm, "cfg.yaml")).qp))
+          .stall_iterations,
+      12);
   std::string ceres = kBase;
   ceres.replace(ceres.find("  type: admm\n"), 13, "  type: ceres\n  max_outer_iterations: 900\n");
-  EXPECT_EQ(ReadPipelineConfig(ParseConfigText(ceres, "cfg.yaml")).qp.ceres.max_outer_iterations,
-            900);
+  EXPECT_EQ(ErrorOf([&] { ReadPipelineConfig(ParseConfigText(ceres, "cfg.yaml")); }),
+            "<no error>");
   ceres.replace(ceres.find("900"), 3, "0");
   EXPECT_NE(ErrorOf([&] { ReadPipelineConfig(ParseConfigText(ceres, "cfg.yaml")); })
                 .find("max_outer_iterations"),
@@ -213,10 +235,11 @@ TEST(PipelineConfig, IncludeAndOverride) {
   EXPECT_EQ(c.qp.type, "admm");  // from base.yaml
   EXPECT_EQ(c.qp.settings.eps_abs, 1e-4);
   EXPECT_EQ(c.qp.settings.eps_rel, 1e-6);
-  EXPECT_EQ(c.qp.admm.rho, 0.5);
+  EXPECT_EQ(OptionsOf<AdmmSolver>(CreateQpSolver(c.qp)).rho, 0.5);
   EXPECT_EQ(c.timealloc.type, "refine");
-  EXPECT_EQ(c.timealloc.refine.initial, "uniform");
-  EXPECT_EQ(c.timealloc.refine.max_evaluations, 9);
+  const RefineAllocatorOptions refine = OptionsOf<RefineAllocator>(CreateTimeAllocator(c.timealloc));
+  EXPECT_EQ(refine.initial, "uniform");
+  EXPECT_EQ(refine.max_evaluations, 9);
   EXPECT_EQ(c.robot.limits.v_max, 0.25);
   EXPECT_EQ(c.source, dir.Path("sub/ablation.yaml"));
 
@@ -361,20 +384,12 @@ TEST(ShippedConfigs, AllValidate) {
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 8u);
   std::set<std::string> names;
-  std::vector<std::string> missing_backends;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
     const ConfigValue tree = LoadConfigFile(file);
     // The reproduction's own files (configs/paper/reproduction.yaml and its environments)
     // are read by bench/reproduce/reproduction_config and checked by reproduce_test.
     if (tree.Find("environments") || tree.Find("home")) continue;
-    const ConfigValue* qp = tree.Find("qp");
-    ASSERT_NE(qp, nullptr);
-    const std::string backend = qp->Find("type") ? qp->Find("type")->scalar() : "";
-    if (!QpSolverRegistry().Contains(backend)) {
-      missing_backends.push_back(backend + " (" + file + ")");
-      continue;
-    }
     PipelineConfig config;
     EXPECT_EQ(ErrorOf([&] { config = ReadPipelineConfig(tree); }), "<no error>");
     EXPECT_TRUE(names.insert(config.name).second) << "duplicate name " << config.name;
@@ -383,20 +398,15 @@ TEST(ShippedConfigs, AllValidate) {
   EXPECT_EQ(paper.search.type, "astar");
   EXPECT_EQ(paper.corridor.type, "box_inflation");
   EXPECT_EQ(paper.timealloc.type, "trapezoidal");
-  EXPECT_EQ(paper.formulation.type, FormulationType::kBezierCorridor);
-  EXPECT_EQ(paper.formulation.degree(), 7);
-  EXPECT_EQ(paper.formulation.derivative_order(), 4);
-  EXPECT_EQ(paper.formulation.continuity_order(), 3);
+  EXPECT_EQ(paper.formulation.type, "bezier_corridor");
+  const FormulationTraits traits = CreateFormulation(paper.formulation)->traits();
+  EXPECT_EQ(traits.degree, 7);
+  EXPECT_EQ(traits.derivative_order, 4);
+  EXPECT_EQ(traits.continuity_order, 3);
   EXPECT_EQ(paper.qp.type, "admm");
   EXPECT_EQ(paper.robot.limits.v_max, 0.25);
   EXPECT_EQ(paper.robot.limits.a_max, 0.25);
   EXPECT_EQ(paper.map.unknown, UnknownPolicy::kOccupied);
-  if (!missing_backends.empty()) {
-    std::string list;
-    for (const std::string& m : missing_backends) list += (list.empty() ? "" : "; ") + m;
-    GTEST_SKIP() << "QP backend not registered in QpSolverRegistry() yet: " << list
-                 << " (every other config validated)";
-  }
 }
 
 }  // namespace

@@ -12,9 +12,10 @@
 #include "core/config/config_value.h"
 #include "core/home_generator.h"
 #include "core/map_io/load_map.h"
-#include "core/pipeline/pipeline.h"
-#include "core/pipeline/plan_json.h"
-#include "core/pipeline/stage_options.h"
+#include "bench/pipeline/pipeline.h"
+#include "bench/pipeline/plan_json.h"
+#include "bench/pipeline/stage_options.h"
+#include "solvers/formulation/bezier_corridor_formulation.h"
 #include "solvers/qp/equality_projection.h"
 #include "solvers/qp/qp_registry.h"
 
@@ -96,9 +97,9 @@ void ExpectSoundPlan(const PlanResult& r, const PreparedMap& prepared, const Pip
     EXPECT_EQ(s.status, Status::kSuccess) << s.stage << ": " << s.message;
     EXPECT_GE(s.time_s, 0.0) << s.stage;
   }
-  ASSERT_TRUE(r.has_trajectory);
+  ASSERT_TRUE(r.has_trajectory());
   const PolynomialTrajectory& t = r.trajectory;
-  const bool bezier = c.formulation.type == FormulationType::kBezierCorridor;
+  const bool bezier = c.formulation.type == "bezier_corridor";
 
   // Verification (issue 5 tolerances).
   ASSERT_TRUE(r.verified);
@@ -168,7 +169,7 @@ void ExpectSoundPlan(const PlanResult& r, const PreparedMap& prepared, const Pip
   if (bezier) ExpectFinite(m.corridor_violation_m, "corridor_violation_m");
   EXPECT_NEAR(m.snap_energy, GaussEnergy(t, 4), 1e-8 * m.snap_energy);
   EXPECT_NEAR(m.jerk_energy, GaussEnergy(t, 3), 1e-8 * m.jerk_energy);
-  EXPECT_NEAR(m.cost, GaussEnergy(t, c.formulation.derivative_order()), 1e-6 * m.cost);
+  EXPECT_NEAR(m.cost, GaussEnergy(t, CreateFormulation(c.formulation)->traits().derivative_order), 1e-6 * m.cost);
   EXPECT_NEAR(m.length_m, sampled_length, 1e-4 * m.length_m);
   EXPECT_DOUBLE_EQ(m.duration_s, t.total_duration());
   // Per-axis limits allow a speed of at most √2 v_max: a lower bound on the duration.
@@ -198,7 +199,7 @@ TEST(Pipeline, PaperConfigOnGeneratedHome) {
   EXPECT_EQ(prepared.inflated.width(), home.env.map.width());
   const PlanResult r = pipeline.Plan(prepared, home.start, home.goal);
   ExpectSoundPlan(r, prepared, pipeline.config());
-  EXPECT_TRUE(r.has_bezier);
+  EXPECT_FALSE(r.control_points.empty());
   EXPECT_GE(r.corridor_boxes_generated, r.corridor.corridor.size());
   // The search ran on the inflated map: every path cell is free there.
   for (const Cell& cell : r.search.cells) ASSERT_TRUE(prepared.inflated.IsFree(cell));
@@ -244,8 +245,8 @@ TEST(Pipeline, PaperConfigAndMinSnapOnTurtlebot3World) {
       Pipeline::FromFile(kSourceDir + "/configs/ablations/min_snap_waypoints.yaml");
   const PlanResult m = min_snap.Plan(min_snap.Prepare(loaded.value), start, goal);
   ExpectSoundPlan(m, prepared, min_snap.config());
-  EXPECT_FALSE(m.has_corridor);
-  EXPECT_FALSE(m.has_bezier);
+  EXPECT_FALSE(m.has_corridor());
+  EXPECT_TRUE(m.control_points.empty());
   ASSERT_EQ(m.segment_points.cols(), m.trajectory.num_segments() + 1);
   for (int j = 0; j <= m.trajectory.num_segments(); ++j) {
     EXPECT_LE((m.trajectory.Evaluate(m.trajectory.start_time(j)) - m.segment_points.col(j)).norm(),
@@ -350,7 +351,7 @@ TEST(Pipeline, InvalidQueriesNameWhichEndAndWhere) {
     EXPECT_EQ(r.failed_stage, "input");
     EXPECT_NE(r.message.find(text), std::string::npos) << r.message;
     EXPECT_FALSE(r.stage("search").ran);
-    EXPECT_FALSE(r.has_trajectory);
+    EXPECT_FALSE(r.has_trajectory());
   };
   expect_invalid({0.02, 0.02}, home.goal, "start (0.02, 0.02) m in cell (0, 0)");
   expect_invalid({0.02, 0.02}, home.goal, "is inside an obstacle");
@@ -425,7 +426,7 @@ TEST(Pipeline, ImpossibleTimingIsAFailureStatusNotACrash) {
   Set(&slow_tree, "verification.max_samples", "100000");
   const Pipeline slow = Pipeline::FromConfig(slow_tree);
   const PlanResult s = slow.Plan(slow.Prepare(home.env.map), home.start, home.goal);
-  if (s.has_trajectory) {
+  if (s.has_trajectory()) {
     // Durations of ~10⁷ s: the sampled checks were thinned to max_samples, and say so.
     EXPECT_GT(s.trajectory.total_duration(), 1e6);
     EXPECT_NE(s.stage("verification").message.find("max_samples = 100000"), std::string::npos)
@@ -459,7 +460,9 @@ TEST(Pipeline, FinalQpIsTheProblemTheBackendSolved) {
   QpSolution again = solver->Solve(problem, pipeline.config().qp.settings);
   ASSERT_EQ(again.status, r.qp.solution.status) << again.message;
   // The optimizer's last step (docs/bezier_corridor.md, project_equalities).
-  ASSERT_TRUE(pipeline.config().formulation.bezier.project_equalities);
+  ASSERT_TRUE(dynamic_cast<const BezierCorridorTrajectoryFormulation&>(pipeline.formulation())
+                  .options()
+                  .project_equalities);
   ProjectOntoEqualityRows(problem, &again.x, &again.y);
   ASSERT_EQ(again.x.size(), r.qp.solution.x.size());
   EXPECT_EQ(again.iterations, r.qp.solution.iterations);
@@ -480,12 +483,19 @@ TEST(Pipeline, FinalQpIsTheProblemTheBackendSolved) {
   const std::unique_ptr<QpSolver> ipm = QpSolverRegistry().Create("ipm");
   EXPECT_EQ(ipm->Solve(problem, QpSettings{}).status, Status::kInfeasible);
 
-  // Nothing to export: another formulation, or a plan that stopped before its QP.
+  // Every formulation exports through the same interface: min_snap's QP, solved again by
+  // its config's backend (kkt), gives the plan's coefficients and cost.
   const Pipeline min_snap =
       Pipeline::FromFile(kSourceDir + "/configs/ablations/min_snap_waypoints.yaml");
   const PlanResult m = min_snap.Plan(prepared, home.start, home.goal);
-  EXPECT_FALSE(min_snap.BuildFinalQp(m, &problem, &error));
-  EXPECT_NE(error.find("min_snap_waypoints"), std::string::npos) << error;
+  ASSERT_EQ(m.status, Status::kSuccess) << m.message;
+  ASSERT_TRUE(min_snap.BuildFinalQp(m, &problem, &error)) << error;
+  const QpSolution kkt = CreateQpSolver(min_snap.config().qp)->Solve(problem, min_snap.config().qp.settings);
+  ASSERT_EQ(kkt.status, Status::kSuccess) << kkt.message;
+  ASSERT_EQ(kkt.x.size(), m.qp.solution.x.size());
+  EXPECT_LE((kkt.x - m.qp.solution.x).lpNorm<Eigen::Infinity>(),
+            1e-12 * (1.0 + m.qp.solution.x.lpNorm<Eigen::Infinity>()));
+  // Nothing to export from a plan that stopped before its QP.
   const PlanResult blocked = pipeline.Plan(prepared, home.start, Eigen::Vector2d(-5.0, -5.0));
   ASSERT_NE(blocked.status, Status::kSuccess);
   EXPECT_FALSE(pipeline.BuildFinalQp(blocked, &problem, &error));
@@ -539,7 +549,7 @@ TEST(PlanJson, TrajectoryCsvPathAndCorridorDescribeThePlan) {
   ASSERT_EQ(r.status, Status::kSuccess) << r.message;
 
   // Trajectory JSON: the coefficients and the control points reproduce the trajectory.
-  const nlohmann::json tj = TrajectoryToJson(r.trajectory, &r.bezier);
+  const nlohmann::json tj = TrajectoryToJson(r.trajectory, &r.control_points);
   ASSERT_EQ(tj["num_segments"].get<int>(), r.trajectory.num_segments());
   std::vector<double> durations;
   std::vector<Eigen::MatrixXd> coefficients;
@@ -613,6 +623,41 @@ TEST(PlanJson, TrajectoryCsvPathAndCorridorDescribeThePlan) {
   const nlohmann::json flat = FlattenJson(j);
   EXPECT_EQ(flat["stages.search.type"], "astar");
   EXPECT_EQ(flat["metrics.steep_turns"].get<int>(), r.metrics.steep_turns);
+}
+
+}  // namespace
+}  // namespace trajlab
+
+namespace trajlab {
+namespace {
+
+// The timeopt stage through a config: min_time's plan passes the full verification, is never
+// slower than the ×1.5 retries of the same front end and backend, and min_scale's lies between.
+TEST(PipelineTimeOptimisation, MinTimeIsVerifiedAndNoSlowerThanTheRetries) {
+  const Home& home = TheHome();
+  auto plan = [&](const std::string& timeopt) {
+    ConfigValue tree = PaperTree();
+    Set(&tree, "qp.type", "ipm");
+    Set(&tree, "qp.eps_abs", "1e-8");
+    Set(&tree, "qp.eps_rel", "1e-8");
+    if (!timeopt.empty()) {
+      Set(&tree, "formulation.time_scaling_retry.max_tries", "0");
+      Set(&tree, "timeopt.type", timeopt);
+    }
+    const Pipeline pipeline = Pipeline::FromConfig(tree);
+    return pipeline.Plan(pipeline.Prepare(home.env.map), home.start, home.goal);
+  };
+  const PlanResult retries = plan("");
+  const PlanResult scale = plan("min_scale");
+  const PlanResult fastest = plan("min_time");
+  for (const PlanResult* r : {&retries, &scale, &fastest}) {
+    ASSERT_EQ(r->status, Status::kSuccess) << r->message;
+    EXPECT_TRUE(r->verification_passed) << r->verification_failure;
+  }
+  EXPECT_LE(fastest.metrics.duration_s, scale.metrics.duration_s * (1.0 + 1e-12));
+  EXPECT_LE(scale.metrics.duration_s, retries.metrics.duration_s * (1.0 + 1e-12));
+  // Every row reports the same reference: the trapezoidal allocation at the robot's limits.
+  EXPECT_DOUBLE_EQ(fastest.metrics.reference_duration_s, retries.metrics.reference_duration_s);
 }
 
 }  // namespace

@@ -112,6 +112,30 @@ TEST(PlanCommand, ExitCodesForBadInputAndFailedStages) {
   EXPECT_EQ(metrics["stages"]["verification"]["status"], "not_run");
 }
 
+// Issue 19, found 4: a plan that fails with a solution vector (here admm stopped after 20
+// iterations: the trajectory exists and is verified, but breaks its limits) writes no
+// trajectory file, and removes one that an earlier successful run left in the same folder.
+TEST(PlanCommand, AFailedPlanWritesNoTrajectory) {
+  TempDir dir;
+  std::string out, err;
+  PlanArgs args = TurtlebotArgs();
+  args.out_dir = dir.Path("out");
+  ASSERT_EQ(RunPlan(args, &out, &err), 0) << out << err;
+  ASSERT_TRUE(std::ifstream(dir.Path("out/trajectory.json")).good());
+  const std::string stopped = dir.Write(
+      "stopped.yaml", "include: " + kSourceDir +
+                          "/configs/paper.yaml\nname: stopped\nqp: {max_iter: 20}\n"
+                          "formulation: {time_scaling_retry: {max_tries: 0}}\n");
+  args.config = stopped;
+  EXPECT_EQ(RunPlan(args, &out, &err), 1) << out << err;
+  const nlohmann::json metrics = nlohmann::json::parse(ReadBytes(dir.Path("out/metrics.json")));
+  EXPECT_NE(metrics["status"], "success");
+  EXPECT_EQ(metrics["stages"]["verification"]["ran"], true);  // it had a trajectory
+  EXPECT_FALSE(std::ifstream(dir.Path("out/trajectory.json")).good());
+  EXPECT_FALSE(std::ifstream(dir.Path("out/trajectory.csv")).good());
+  EXPECT_NE(out.find("no trajectory.json / trajectory.csv written"), std::string::npos) << out;
+}
+
 // --export-qp writes the final QP in the JSON format (read back here); asking for it with the
 // min_snap formulation is bad input (2), and nothing is written.
 TEST(PlanCommand, ExportsTheFinalQp) {
@@ -135,11 +159,18 @@ TEST(PlanCommand, ExportsTheFinalQp) {
 
   args = TurtlebotArgs();
   args.config = kSourceDir + "/configs/ablations/min_snap_waypoints.yaml";
+  args.export_qp = dir.Path("min_snap.json");
+  EXPECT_EQ(RunPlan(args, &out, &err), 0) << out << err;
+  // min_snap's QP: 2 axes × 8 coefficients per segment, equality rows only.
+  ASSERT_TRUE(ReadQpProblemJson(args.export_qp, &problem, &error)) << error;
+  EXPECT_EQ(problem.num_variables() % 16, 0);
+  EXPECT_EQ(problem.l, problem.u);
+  // A plan that fails before its QP (goal outside the map) writes nothing.
+  args = TurtlebotArgs();
+  args.goal = "-50,-50";
   args.export_qp = dir.Path("none.json");
-  EXPECT_EQ(RunPlan(args, &out, &err), 2) << out << err;
-  EXPECT_NE(err.find("--export-qp: nothing written: only the bezier_corridor formulation"),
-            std::string::npos)
-      << err;
+  EXPECT_EQ(RunPlan(args, &out, &err), 2) << out << err;  // the input stage: bad input
+  EXPECT_NE(err.find("--export-qp: nothing written"), std::string::npos) << err;
   EXPECT_FALSE(std::ifstream(args.export_qp).good());
 }
 

@@ -9,7 +9,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "bench/commands/qp_bench_command.h"
+#include "bench/problems/qp_problem_set.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/admm_solver.h"
 #include "solvers/qp/kkt_solver.h"

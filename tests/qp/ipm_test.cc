@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/commands/qp_bench_command.h"
+#include "bench/problems/qp_problem_set.h"
 #include "solvers/formulation/bezier_corridor.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/ipm_solver.h"

@@ -166,6 +166,11 @@ TEST(QpJsonTest, MalformedDocumentsGiveSpecificMessages) {
   std::string error;
   EXPECT_FALSE(QpProblemFromJson("{\"format\": ", &p, &error));
   EXPECT_NE(error.find("not valid JSON"), std::string::npos) << error;
+  // Found by fuzz_qp_json (issue 19): a number beyond double's range threw out of the reader.
+  error.clear();
+  EXPECT_FALSE(QpProblemFromJson("{\"c\": 88888888e8888888}", &p, &error));
+  EXPECT_NE(error.find("not valid JSON"), std::string::npos) << error;
+  EXPECT_NE(error.find("number overflow"), std::string::npos) << error;
 }
 
 }  // namespace

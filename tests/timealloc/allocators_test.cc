@@ -169,9 +169,11 @@ INSTANTIATE_TEST_SUITE_P(AllTypes, ValidationTest,
                          });
 
 TEST(TimeAllocatorRegistryTest, ListsEveryTypeAndRejectsUnknownNames) {
-  EXPECT_EQ(TimeAllocatorRegistry().Names(),
-            (std::vector<std::string>{"uniform", "equal", "trapezoidal", "cosine",
-                                      "ramp_per_segment", "nfabian", "refine"}));
+  // The paper's allocators and the ablations' are built in (others may be added).
+  for (const std::string& name : {"uniform", "equal", "trapezoidal", "cosine",
+                                  "ramp_per_segment", "nfabian", "refine"}) {
+    EXPECT_TRUE(TimeAllocatorRegistry().Contains(name)) << name;
+  }
   for (const std::string& name : TimeAllocatorRegistry().Names()) {
     EXPECT_EQ(TimeAllocatorRegistry().Create(name)->name(), name);
     EXPECT_EQ(TimeAllocatorRegistry().Create(name)->factor(), 1.0);

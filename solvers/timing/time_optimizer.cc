@@ -1,0 +1,53 @@
+#include "solvers/timing/time_optimizer.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/stopwatch.h"
+
+namespace trajlab {
+
+std::vector<double> Scaled(const std::vector<double>& durations, double s) {
+  std::vector<double> out = durations;
+  for (double& d : out) d *= s;
+  return out;
+}
+
+bool TimeOptimizer::Accepted(const TimeOptimizationProblem& problem,
+                             const FormulationResult& result) {
+  return result.status == Status::kSuccess && (!problem.accept || problem.accept(result));
+}
+
+FormulationResult TimeOptimizer::Solve(const TimeOptimizationProblem& problem,
+                                       const std::vector<double>& durations,
+                                       SolveLedger* ledger) {
+  FormulationResult r =
+      problem.formulation->Optimize(*problem.input, durations, *problem.solver, problem.settings);
+  ++ledger->solves;
+  ledger->build_time_s += r.build_time_s;
+  ledger->solve_time_s += r.solve_time_s;
+  return r;
+}
+
+FormulationResult TimeOptimizer::Optimize(const TimeOptimizationProblem& problem) const {
+  const Stopwatch watch;
+  SolveLedger ledger;
+  FormulationResult r = DoOptimize(problem, &ledger);
+  r.total_time_s = watch.Seconds();
+  r.build_time_s = ledger.build_time_s;
+  r.solve_time_s = ledger.solve_time_s;
+  r.qp.tries += std::max(0, ledger.solves - 1);
+  const double allocated =
+      std::accumulate(problem.allocated.begin(), problem.allocated.end(), 0.0);
+  const double used = std::accumulate(r.durations.begin(), r.durations.end(), 0.0);
+  if (allocated > 0.0 && !r.durations.empty()) r.qp.time_scale = used / allocated;
+  if (r.durations.size() == problem.allocated.size()) {
+    r.qp.lengthened_segments = 0;
+    for (std::size_t j = 0; j < r.durations.size(); ++j) {
+      if (r.durations[j] > problem.allocated[j] * (1.0 + 1e-12)) ++r.qp.lengthened_segments;
+    }
+  }
+  return r;
+}
+
+}  // namespace trajlab
