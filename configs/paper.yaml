@@ -43,23 +43,25 @@ formulation:
   minimize: snap     # eqs. 2 and 12
   continuity: 3      # eq. 10: position, velocity, acceleration and jerk at every joint
   boundary_order: 3  # eq. 9: position, velocity, acceleration and jerk fixed at both ends
-  # Not in the paper: when the trapezoidal times are too short for the limits around the
-  # corners (an infeasible QP), lengthen every duration by 1.5 and solve again.
-  time_scaling_retry:
-    factor: 1.5
-    max_tries: 6
+  # Continuity and boundary are exact for every backend: the optimizer projects the QP's x
+  # onto those equality rows after the solve (docs/bezier_corridor.md, project_equalities).
+
+# Not in the paper: when the trapezoidal times are too short for the limits around the
+# corners (an infeasible QP), the paper says nothing. trajlab takes the smallest departure from
+# its allocation: the smallest common factor of all durations, to 1 %, that makes the QP
+# feasible (docs/time_optimization.md). A feasible allocation is solved once, unchanged. The
+# blind x1.5 retries of earlier releases are the ablation configs/ablations/timeopt_scale_retry.yaml.
+timeopt:
+  type: min_scale
+  tolerance: 0.01
+  min_factor: 1.0   # never faster than the paper's allocation: a feasible one is kept as it is
 
 qp:
-  # §2.3 says only "the QP solver is used"; admm is trajlab's OSQP-style solver, at its
-  # default tolerances. Continuity and boundary (eqs. 9-10) do not depend on them: the
-  # optimizer projects admm's x onto those equality rows after the solve
-  # (docs/bezier_corridor.md, project_equalities), so the jumps are <= 2e-10 whatever eps is.
-  # Tighter eps (1e-8) made admm hit its iteration limit on the complex home's across-home
-  # query, which it solves at 1e-6.
-  type: admm
-  eps_abs: 1.0e-6
-  eps_rel: 1.0e-6
-  # admm needs thousands of iterations on corridor QPs (their reduced Hessian has condition
-  # numbers up to ~1e15: docs/bezier_corridor.md, "Conditioning"); at the default 10 000 two of
-  # the 17 paper_ablation queries stopped at the limit, with 50 000 all 17 are solved.
-  max_iter: 50000
+  # §2.3 says only "the QP solver is used"; ipm is trajlab's interior-point backend
+  # (docs/qp_ipm.md): 11-18 iterations on the corridor QPs where admm needs thousands
+  # (configs/ablations/qp_admm.yaml). eps 1e-8: min_scale pushes the durations onto the
+  # limits, where an answer within 1e-6 can exceed a hodograph bound by more than
+  # verification allows.
+  type: ipm
+  eps_abs: 1.0e-8
+  eps_rel: 1.0e-8

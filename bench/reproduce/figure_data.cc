@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/build_info.h"
 #include "bench/pipeline/plan_json.h"
@@ -238,8 +241,13 @@ bool WriteReproductionData(const PaperReproduction& r, const std::string& out_di
       const PlanResult& p = run.planner;
       if (p.stage("search").ran && !put(dir + "path.json", dump(PathToJson(p)))) return false;
       if (!put(dir + "corridor.json", dump(CorridorToJson(p)))) return false;
-      const std::pair<const char*, const PlanResult*> runs[] = {
+      // The timing variants of claim 6b as bezier_<timeopt> and uniform_<timeopt>.
+      std::vector<std::pair<std::string, const PlanResult*>> runs = {
           {"bezier", &run.planner}, {"uniform", &run.uniform}, {"min_snap", &run.min_snap}};
+      for (const TimingRun& t : run.timing) {
+        runs.emplace_back("bezier_" + t.timeopt, &t.trapezoidal);
+        runs.emplace_back("uniform_" + t.timeopt, &t.uniform);
+      }
       for (const auto& [name, result] : runs) {
         if (!put(dir + "metrics_" + name + ".json", dump(PlanResultToJson(*result)))) return false;
         if (!result->has_trajectory()) continue;

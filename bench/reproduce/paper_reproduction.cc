@@ -129,6 +129,14 @@ PaperReproduction RunPaperReproduction(const ReproductionConfig& config) {
       run.planner = planner.Plan(run.prepared, run.query.start, run.query.goal);
       run.uniform = uniform.Plan(run.prepared, run.query.start, run.query.goal);
       run.min_snap = min_snap.Plan(run.prepared, run.query.start, run.query.goal);
+      for (const TimingVariant& v : config.duration_variants) {
+        TimingRun timing;
+        timing.timeopt = v.timeopt;
+        timing.trapezoidal =
+            Pipeline(v.trapezoidal).Plan(run.prepared, run.query.start, run.query.goal);
+        timing.uniform = Pipeline(v.uniform).Plan(run.prepared, run.query.start, run.query.goal);
+        run.timing.push_back(std::move(timing));
+      }
       const std::vector<Eigen::AlignedBox2d>& boxes = run.planner.corridor.corridor.boxes;
       const double radius = config.planner.robot.radius;
       if (Produced(run.min_snap) && run.planner.has_corridor()) {
@@ -151,6 +159,10 @@ PaperReproduction RunPaperReproduction(const ReproductionConfig& config) {
       if (!Produced(run.planner)) missing += " planner (" + run.planner.message + ")";
       if (!Produced(run.uniform)) missing += " uniform (" + run.uniform.message + ")";
       if (!Produced(run.min_snap)) missing += " min_snap (" + run.min_snap.message + ")";
+      for (const TimingRun& t : run.timing) {
+        if (!Produced(t.trapezoidal)) missing += " " + t.timeopt + " (" + t.trapezoidal.message + ")";
+        if (!Produced(t.uniform)) missing += " " + t.timeopt + "_uniform (" + t.uniform.message + ")";
+      }
       if (!run.planner.has_corridor()) missing += " planner corridor";
       run.status = missing.empty() ? Status::kSuccess : Status::kSolverError;
       run.message = missing.empty() ? "" : "no trajectory from" + missing;
@@ -166,6 +178,46 @@ PaperReproduction RunPaperReproduction(const ReproductionConfig& config) {
   out.time_s = watch.Seconds();
   return out;
 }
+
+namespace {
+
+// Claim (6b) under the time optimiser `timeopt`: the final trajectory's duration, trapezoidal
+// <= uniform, both verified. `base` is the environment's claim 6 record; `suffix` tells the
+// planner's own optimiser ("") from the other evaluated ones ("-min_time").
+ClaimCheck DurationClaim(const ClaimCheck& base, const std::string& timeopt,
+                         const std::string& suffix, const PlanResult& p, const PlanResult& u) {
+  ClaimCheck c = base;
+  c.label = "6b" + suffix;
+  c.statement = "trapezoidal time allocation gives a trajectory at least as good as uniform: "
+                "duration, time optimiser " + timeopt;
+  c.metric.clear();  // stated once, with 6a
+  if (!p.has_trajectory() || !u.has_trajectory()) {
+    c.measured = "no trajectory (trapezoidal: " + std::string(ToString(p.status)) +
+                 ", uniform: " + std::string(ToString(u.status)) + ")";
+    c.pass = false;
+    return c;
+  }
+  const double tp = p.metrics.duration_s, tu = u.metrics.duration_s;
+  c.values = {{"timeopt", timeopt},
+              {"trapezoidal_duration_s", tp},
+              {"uniform_duration_s", tu},
+              {"trapezoidal_allocated_s", p.allocation.total_duration},
+              {"uniform_allocated_s", u.allocation.total_duration},
+              {"trapezoidal_time_scale", p.qp.time_scale},
+              {"uniform_time_scale", u.qp.time_scale},
+              {"trapezoidal_qp_solves", p.qp.tries + 1},
+              {"uniform_qp_solves", u.qp.tries + 1},
+              {"trapezoidal_verified", p.verification_passed},
+              {"uniform_verified", u.verification_passed}};
+  c.measured = "trapezoidal " + Fixed(tp, 1) + " s, uniform " + Fixed(tu, 1) + " s (allocated " +
+               Fixed(p.allocation.total_duration, 1) + " s and " +
+               Fixed(u.allocation.total_duration, 1) + " s; QP solves " +
+               std::to_string(p.qp.tries + 1) + " and " + std::to_string(u.qp.tries + 1) + ")";
+  c.pass = p.verification_passed && u.verification_passed && tp <= tu * (1.0 + 1e-9);
+  return c;
+}
+
+}  // namespace
 
 std::vector<ClaimCheck> EvaluateClaims(const ReproductionConfig& config,
                                        const std::vector<EnvironmentRun>& runs) {
@@ -302,8 +354,8 @@ std::vector<ClaimCheck> EvaluateClaims(const ReproductionConfig& config,
       // (6b) the duration of the final trajectory (after any time-scaling retries).
       const PlanResult& u = run.uniform;
       const PlanMetrics& um = u.metrics;
-      const std::string retries = " (QP retries: trapezoidal " + std::to_string(p.qp.tries) +
-                                  ", uniform " + std::to_string(u.qp.tries) + ")";
+      const std::string retries = " (QP solves: trapezoidal " + std::to_string(p.qp.tries + 1) +
+                                  ", uniform " + std::to_string(u.qp.tries + 1) + ")";
       c.values = {{"trapezoidal_duration_s", m.duration_s},
                   {"uniform_duration_s", um.duration_s},
                   {"trapezoidal_retries", p.qp.tries},
@@ -330,17 +382,11 @@ std::vector<ClaimCheck> EvaluateClaims(const ReproductionConfig& config,
       c.measured = "trapezoidal " + Sci(m.snap_energy) + ", uniform " + Sci(um.snap_energy) +
                    " m²/s⁷" + retries;
       c.pass = verified && m.snap_energy <= um.snap_energy;
-      ClaimCheck duration = c;
-      duration.label = "6b";
-      duration.statement = "trapezoidal time allocation gives a trajectory at least as good as "
-                           "uniform: duration";
-      duration.metric.clear();  // stated once, with 6a
-      duration.measured = "trapezoidal " + Fixed(m.duration_s, 1) + " s, uniform " +
-                          Fixed(um.duration_s, 1) + " s (allocated " +
-                          Fixed(p.allocation.total_duration, 1) + " s and " +
-                          Fixed(u.allocation.total_duration, 1) + " s)" + retries;
-      duration.pass = verified && m.duration_s <= um.duration_s * (1.0 + 1e-9);
-      claims.push_back(std::move(duration));
+      claims.push_back(DurationClaim(c, config.planner.timeopt.type, "", p, u));
+      for (const TimingRun& timing : run.timing) {
+        claims.push_back(DurationClaim(c, timing.timeopt, "-" + timing.timeopt,
+                                       timing.trapezoidal, timing.uniform));
+      }
     }
   }
   return claims;

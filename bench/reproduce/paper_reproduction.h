@@ -55,6 +55,13 @@ Excursion MeasureExcursion(const PolynomialTrajectory& trajectory, const Prepare
                            const std::vector<Eigen::AlignedBox2d>& boxes, double robot_radius_m,
                            double exit_tolerance_m, double spacing_s = 1e-3);
 
+// The planner and the uniform variant under one of claims.duration_timeopts.
+struct TimingRun {
+  std::string timeopt;
+  PlanResult trapezoidal;
+  PlanResult uniform;
+};
+
 struct EnvironmentRun {
   PaperEnvironmentConfig config;
   HomeGeneratorResult generated;
@@ -63,6 +70,7 @@ struct EnvironmentRun {
   PlanResult planner;
   PlanResult uniform;
   PlanResult min_snap;
+  std::vector<TimingRun> timing;  // one per config.duration_variants, in that order
   Excursion min_snap_excursion;  // against the planner's corridor
   Excursion bezier_excursion;    // the planner's trajectory, same measure (for the figure)
   int dense_path_turns = -1;     // heading changes ≥ turn_angle along the raw A* cell chain

@@ -193,20 +193,27 @@ def speed(samples):
     return np.hypot(samples["vx"], samples["vy"])
 
 
-def plot_profile(ax, profile, samples, color, title, v_max):
+def plot_profile(ax, profile, samples, color, title, v_max, fastest=None):
     t, v = np.array(profile["time"]), np.array(profile["speed"])
     ax.plot(t, v, "-", color=color, lw=1.8, label="allocated profile")
     scale = profile.get("final_time_scale", 1.0) or 1.0
     if scale != 1.0:
-        # What the QP was finally given: every duration lengthened by the time-scaling retry.
+        # What the QP was finally given: every duration scaled by the time optimiser
+        # (min_scale's smallest feasible factor, or the x1.5 retries).
         ax.plot(t * scale, v / scale, "-", color=color, lw=1.0, alpha=0.45,
-                label=f"allocation × {scale:g} (QP retry)")
+                label=f"allocation × {scale:.3g} (time optimiser)")
     ax.plot(samples["t"], speed(samples), "--", color="0.25", lw=1.0,
             label="‖v(t)‖ of the optimised trajectory")
+    end = max(t[-1] * scale, samples["t"][-1])
+    if fastest is not None:
+        # The same corridor with per-segment minimum time (timeopt min_time).
+        ax.plot(fastest["t"], speed(fastest), "-", color="0.1", lw=0.9,
+                label="‖v(t)‖ with min_time")
+        end = max(end, fastest["t"][-1])
     ax.axhline(v_max, color="0.55", lw=0.8, ls=":")
     ax.text(0.99, v_max, " v_max", transform=ax.get_yaxis_transform(), ha="right",
             va="bottom", color="0.4", fontsize=8)
-    ax.set_xlim(0, max(t[-1] * scale, samples["t"][-1]))
+    ax.set_xlim(0, end)
     ax.set_ylim(0, v_max * 1.75)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("speed (m/s)")
@@ -235,9 +242,9 @@ def plot_fig3(env, figures_dir, formats):
     a, b, c = (fig.add_subplot(grid[0, i]) for i in range(3))
     v_max = env.profiles["v_max"]
     plot_profile(a, env.profiles["uniform"], env.runs["uniform"], UNIFORM,
-                 "(a) Uniform time allocation", v_max)
+                 "(a) Uniform time allocation", v_max, env.runs.get("uniform_min_time"))
     plot_profile(b, env.profiles["trapezoidal"], env.runs["bezier"], TRAPEZOIDAL,
-                 "(b) Trapezoidal time allocation", v_max)
+                 "(b) Trapezoidal time allocation", v_max, env.runs.get("bezier_min_time"))
     draw_map(c, env)
     draw_corridor(c, env, alpha=0.22)
     draw_trajectory(c, env.runs["uniform"], UNIFORM, lw=1.5)

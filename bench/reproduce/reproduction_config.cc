@@ -1,9 +1,11 @@
 #include "bench/reproduce/reproduction_config.h"
 
+#include <algorithm>
 #include <set>
 
 #include "core/config/config_reader.h"
 #include "core/config/config_value.h"
+#include "solvers/timing/time_optimizer_registry.h"
 
 namespace trajlab {
 namespace {
@@ -36,6 +38,42 @@ const ConfigValue* RequiredScalar(const ConfigValue& root, const std::string& ke
     Fail(root.location(), "`" + key + "` (a file name) is required");
   }
   return value;
+}
+
+// `file`'s config with its timeopt section replaced by {type: timeopt}.
+PipelineConfig WithTimeOptimizer(const std::string& file, const ConfigValue& timeopt) {
+  ConfigValue tree = LoadConfigFile(file);
+  tree.SetPath("timeopt", ConfigValue::Map(timeopt.location()));
+  tree.SetPath("timeopt.type", timeopt);
+  return ReadPipelineConfig(tree);
+}
+
+// claims.duration_timeopts: a list of time optimiser names, each at most once.
+std::vector<TimingVariant> ReadDurationVariants(const ConfigValue& list,
+                                                const std::string& planner_file,
+                                                const std::string& uniform_file) {
+  if (list.kind() != ConfigValue::Kind::kSequence) {
+    Fail(list.location(), "`claims.duration_timeopts` must be a list of time optimiser names");
+  }
+  const std::vector<std::string> known = TimeOptimizerRegistry().Names();
+  std::vector<TimingVariant> variants;
+  std::set<std::string> seen;
+  for (const ConfigValue& item : list.items()) {
+    const std::string name = item.kind() == ConfigValue::Kind::kScalar ? item.scalar() : "";
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      Fail(item.location(), "unknown time optimiser '" + name + "' in claims.duration_timeopts; "
+                            "available: " + names);
+    }
+    if (!seen.insert(name).second) Fail(item.location(), "'" + name + "' is listed twice");
+    TimingVariant v;
+    v.timeopt = name;
+    v.trapezoidal = WithTimeOptimizer(planner_file, item);
+    v.uniform = WithTimeOptimizer(uniform_file, item);
+    variants.push_back(std::move(v));
+  }
+  return variants;
 }
 
 }  // namespace
@@ -117,8 +155,10 @@ ReproductionConfig LoadReproductionConfig(const std::string& path) {
       Fail(item.location(), "duplicate environment name '" + config.environments.back().name + "'");
     }
   }
-  config.planner = LoadPipelineConfig(Resolve(path, RequiredScalar(root, "planner")->scalar()));
-  config.uniform = LoadPipelineConfig(Resolve(path, RequiredScalar(root, "uniform")->scalar()));
+  const std::string planner_file = Resolve(path, RequiredScalar(root, "planner")->scalar());
+  const std::string uniform_file = Resolve(path, RequiredScalar(root, "uniform")->scalar());
+  config.planner = LoadPipelineConfig(planner_file);
+  config.uniform = LoadPipelineConfig(uniform_file);
   config.min_snap = LoadPipelineConfig(Resolve(path, RequiredScalar(root, "min_snap")->scalar()));
 
   // The variants are meaningful only as changes of one thing each.
@@ -132,6 +172,12 @@ ReproductionConfig LoadReproductionConfig(const std::string& path) {
 
   ConfigValue rest = root;  // `environments` (a list) was read above
   rest.Erase("environments");
+  if (ConfigValue* claims = rest.FindMutable("claims"); claims && claims->is_map()) {
+    if (const ConfigValue* list = claims->Find("duration_timeopts")) {
+      config.duration_variants = ReadDurationVariants(*list, planner_file, uniform_file);
+      claims->Erase("duration_timeopts");  // a list: read here, not by the ConfigReader
+    }
+  }
   ConfigReader top(&rest, "");
   top.String("planner", "", "the paper's pipeline config");
   top.String("uniform", "", "uniform time allocation variant");

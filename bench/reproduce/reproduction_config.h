@@ -8,7 +8,7 @@
 //   uniform: uniform_timealloc.yaml
 //   min_snap: min_snap_waypoints.yaml
 //   output: {trajectory_spacing: 0.05, profile_samples: 201}
-//   claims: {corridor_exit_tolerance: 0.05}
+//   claims: {corridor_exit_tolerance: 0.05, duration_timeopts: [scale_retry, min_time]}
 //
 // Paths are relative to the file that names them; every file may `include:` others.
 // Unknown keys and out-of-range values are ConfigErrors naming file and line.
@@ -35,6 +35,14 @@ struct PaperEnvironmentConfig {
   int paper_smooth_turns = -1;  // "the optimized path has only 2 smooth turns"
 };
 
+// Claim (6b) under another time optimiser: the planner and the uniform variant with their
+// `timeopt` section replaced by {type: timeopt} (that optimiser's defaults).
+struct TimingVariant {
+  std::string timeopt;       // a TimeOptimizerRegistry() name
+  PipelineConfig trapezoidal;  // the planner with this optimiser
+  PipelineConfig uniform;      // the uniform variant with this optimiser
+};
+
 struct ReproductionConfig {
   std::string source;
   std::vector<PaperEnvironmentConfig> environments;
@@ -44,6 +52,9 @@ struct ReproductionConfig {
   double trajectory_spacing_s = 0.05;  // s between rows of the trajectory CSVs, > 0
   int profile_samples = 201;           // samples of a continuous velocity profile, ≥ 2
   double corridor_exit_tolerance_m = 0.05;  // claim 5: "leaves the corridor" beyond this, m
+  // `claims.duration_timeopts`: claim (6b) is also evaluated under each of these (the
+  // planner's own time optimiser is always evaluated); none by default.
+  std::vector<TimingVariant> duration_variants;
 };
 
 // Throws ConfigError (file:line) for unreadable files, unknown keys, bad values, an empty

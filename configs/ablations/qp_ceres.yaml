@@ -1,4 +1,4 @@
-# The paper's configuration with the `ceres` QP backend instead of admm.
+# The paper's configuration with the `ceres` QP backend instead of ipm.
 include: ../paper.yaml
 name: qp_ceres
 qp: {type: ceres}

@@ -1,4 +1,4 @@
-# The paper's configuration with the `nlopt` QP backend instead of admm.
+# The paper's configuration with the `nlopt` QP backend instead of ipm.
 include: ../paper.yaml
 name: qp_nlopt
 qp: {type: nlopt}

@@ -1,12 +1,8 @@
-# The paper's planner with ipm and per-segment minimum-time durations (ρ = 0), every iterate a
-# feasible corridor QP (docs/time_optimization.md).
-include: qp_ipm.yaml
+# Per-segment minimum-time durations (ρ = 0), every iterate a verified corridor QP
+# (docs/time_optimization.md), instead of the paper's allocation scaled by min_scale.
+include: ../paper.yaml
 name: timeopt_min_time
-formulation:
-  time_scaling_retry: {max_tries: 0}   # the time optimiser chooses the durations
-# Tight tolerances: these optimisers push the durations onto the limits, where a QP answer
-# within eps 1e-6 can still exceed a hodograph bound by more than verification allows.
-qp: {eps_abs: 1.0e-8, eps_rel: 1.0e-8}
 timeopt:
   type: min_time
   time_weight: 0.0
+  min_factor: 0.01   # start from the global minimum factor, below 1 when the allocation allows it

@@ -11,3 +11,7 @@ claims:
   # Claim 5: the §2.2 trajectory "leaves the corridor" when a sample is farther than this
   # outside the union of the corridor's boxes (one cell: less is grid noise), m.
   corridor_exit_tolerance: 0.05
+  # Claim 6b (duration) depends on how an infeasible allocation is handled: besides the
+  # planner's own time optimiser (min_scale), it is evaluated with the x1.5 retries and with
+  # per-segment minimum time (timeopt.type, each with its defaults; docs/time_optimization.md).
+  duration_timeopts: [scale_retry, min_time]

@@ -1,5 +1,5 @@
 # 500 runs for the sweep throughput benchmark (bench/tools/sweep_throughput.sh,
-# docs/cluster.md): the paper configuration (admm) and the ipm backend on five generated
+# docs/cluster.md): the paper configuration (ipm) and the admm backend on five generated
 # simple homes, 50 random queries each: 2 × 5 × 50 = 500 runs, whose costs differ ~10×.
 name: throughput_500
 maps:
@@ -10,4 +10,4 @@ queries:
   random: {count: 50, seed: 2026, min_distance: 3.0}
 variants:
   - config: ../paper.yaml
-  - config: ../ablations/qp_ipm.yaml
+  - config: ../ablations/qp_admm.yaml

@@ -30,7 +30,7 @@ ARGS = parse_args()
 sys.path.insert(0, os.path.join(ARGS.source_dir, "bench", "tools"))
 import headless_chromium  # noqa: E402
 
-VARIANTS = ["qp_ipm", "ipm_uniform"]
+VARIANTS = ["paper", "paper_uniform"]
 FAILURES = []
 
 
@@ -48,7 +48,7 @@ def run(*command):
 
 
 def make_sweeps(work):
-    ipm = os.path.join(ARGS.source_dir, "configs", "ablations", "qp_ipm.yaml")
+    paper = os.path.join(ARGS.source_dir, "configs", "paper.yaml")
     suite = os.path.join(work, "suite.yaml")
     with open(suite, "w") as f:
         f.write("name: dashboard_browser\n"
@@ -59,8 +59,8 @@ def make_sweeps(work):
                 "queries:\n"
                 "  random: {count: 2, seed: 11, min_distance: 2.0}\n"
                 "variants:\n"
-                f"  - {{config: {ipm}}}\n"
-                f"  - {{config: {ipm}, name: ipm_uniform, set: {{timealloc.type: uniform}}}}\n")
+                f"  - {{config: {paper}}}\n"
+                f"  - {{config: {paper}, name: paper_uniform, set: {{timealloc.type: uniform}}}}\n")
     base, other = os.path.join(work, "base"), os.path.join(work, "after")
     run(ARGS.trajlab, "bench", suite, "--out", base, "--no-progress", "--save-trajectories",
         "--html", os.path.join(work, "base.html"))

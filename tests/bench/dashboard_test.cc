@@ -256,7 +256,7 @@ std::string SmallSuite(const std::string& folder) {
          "queries:\n"
          "  random: {count: 2, seed: 11, min_distance: 2.0}\n"
          "variants:\n"
-         "  - {config: " + kSourceDir + "/configs/ablations/qp_ipm.yaml}\n"
+         "  - {config: " + kSourceDir + "/configs/paper.yaml}\n"
          "  - {config: " + kSourceDir + "/configs/ablations/min_snap_waypoints.yaml}\n" +
          folder;
 }
@@ -290,7 +290,7 @@ TEST(HtmlReport, PageOfARealSweepAndOfTwoCompared) {
   EXPECT_EQ(sweep["header"]["suite"], "dashboard_small");
   EXPECT_EQ(sweep["header"]["rows"], 4);
   ASSERT_EQ(sweep["overview"].size(), 2u);
-  EXPECT_EQ(sweep["distributions"]["total_time_s"]["qp_ipm"]["n"],
+  EXPECT_EQ(sweep["distributions"]["total_time_s"]["paper"]["n"],
             sweep["overview"][0]["successes"]);
   EXPECT_EQ(sweep["profile"].size(), 2u);
   ASSERT_EQ(data["drilldown"]["instances"].size(), 2u);

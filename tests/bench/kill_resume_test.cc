@@ -81,7 +81,7 @@ TEST(KillAndResume, TenRandomSigkillsLoseAndDuplicateNothing) {
       "  random: {count: 10, seed: 11, min_distance: 2.0}\n"
       "variants:\n"
       "  - {config: " + kSourceDir + "/configs/paper.yaml}\n"
-      "  - {config: " + kSourceDir + "/configs/ablations/qp_ipm.yaml}\n");
+      "  - {config: " + kSourceDir + "/configs/ablations/timeopt_scale_retry.yaml}\n");
   // The reference: one uninterrupted sweep.
   const auto started = std::chrono::steady_clock::now();
   ASSERT_EQ(Wait(StartBench(suite, dir.Path("reference"))), 0);

@@ -45,7 +45,7 @@ def suite_text(source):
         "  random: {count: 6, seed: 11, min_distance: 3.0}\n"
         "variants:\n"
         f"  - {{config: {source}/configs/paper.yaml}}\n"
-        f"  - {{config: {source}/configs/ablations/qp_ipm.yaml}}\n")
+        f"  - {{config: {source}/configs/ablations/timeopt_scale_retry.yaml}}\n")
 
 
 def fnv1a64(text):

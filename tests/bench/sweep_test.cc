@@ -120,7 +120,7 @@ TEST(Sweep, SmallSuiteEndToEnd) {
         EXPECT_EQ(row["query"]["seed"], 11);
         EXPECT_EQ(row["repeat"], 0);
         EXPECT_EQ(row["stages"]["timealloc"]["type"], variant.config.timealloc.type);
-        EXPECT_EQ(row["stages"]["qp"]["type"], "admm");
+        EXPECT_EQ(row["stages"]["qp"]["type"], "ipm");
         for (const char* key : {"trajlab_version", "git_hash", "compiler", "build_type",
                                 "cpu_model", "hostname", "date"}) {
           EXPECT_TRUE(row["meta"][key].is_string() && !row["meta"][key].get<std::string>().empty())
@@ -237,7 +237,7 @@ TEST(Sweep, AFailingVariantGivesFailureRowsAndTheSweepContinues) {
   // Durations planned for 50× the limits and a retry far too small to recover: infeasible.
   const std::string impossible =
       "  - {config: " + kSourceDir + "/configs/paper.yaml, name: impossible, set: "
-      "{timealloc.factor: 50, formulation.time_scaling_retry.factor: 1.01, "
+      "{timealloc.factor: 50, timeopt.type: single, formulation.time_scaling_retry.factor: 1.01, "
       "formulation.time_scaling_retry.max_tries: 1}}\n";
   const std::string suite_path =
       dir.Write("fail.yaml", SmallSuite(impossible + Variant("paper.yaml")));

@@ -85,8 +85,8 @@ TEST(FootprintPipeline, TheIssuesBorderQueryPlans) {
 
 TEST(FootprintPipeline, QueriesOnCellBordersPlanAndKeepTheDiscClear) {
   // Starts and goals rounded to 0.1 m (every one on a cell border at 0.05 m) on free floor of
-  // turtlebot3_world, with the fast ipm config.
-  const Pipeline pipeline = FromFile("ablations/qp_ipm.yaml");
+  // turtlebot3_world, with the paper config (ipm).
+  const Pipeline pipeline = FromFile("paper.yaml");
   const PreparedMap prepared = pipeline.Prepare(Turtlebot());
   SplitMix64 rng(19);
   int planned = 0, tried = 0;
@@ -124,7 +124,7 @@ TEST(FootprintPipeline, QueriesOnCellBordersPlanAndKeepTheDiscClear) {
 TEST(FootprintPipeline, TheMapEdgeIsAnObstacleForTheDisc) {
   const GridMap open_floor(60, 40, 0.05, Eigen::Vector2d(-1.0, 2.0));  // every cell free
   const Eigen::Vector2d start(-1.0 + 0.01, 3.0), goal(1.5, 3.0);
-  const Pipeline bounded = FromFile("ablations/qp_ipm.yaml");
+  const Pipeline bounded = FromFile("paper.yaml");
   const PlanResult refused = bounded.Plan(bounded.Prepare(open_floor), start, goal);
   EXPECT_EQ(refused.status, Status::kInvalidInput);
   EXPECT_EQ(refused.failed_stage, "input");
@@ -136,7 +136,7 @@ TEST(FootprintPipeline, TheMapEdgeIsAnObstacleForTheDisc) {
   ASSERT_EQ(inside.status, Status::kSuccess) << inside.message;
   ExpectDiscClear(inside, prepared, 0.2);
   // map.outside: free says the exterior is open floor.
-  const Pipeline open = FromFile("ablations/qp_ipm.yaml", "map.outside", "free");
+  const Pipeline open = FromFile("paper.yaml", "map.outside", "free");
   const PlanResult allowed = open.Plan(open.Prepare(open_floor), start, goal);
   EXPECT_EQ(allowed.status, Status::kSuccess) << allowed.message;
 }

@@ -403,7 +403,9 @@ TEST(ShippedConfigs, AllValidate) {
   EXPECT_EQ(traits.degree, 7);
   EXPECT_EQ(traits.derivative_order, 4);
   EXPECT_EQ(traits.continuity_order, 3);
-  EXPECT_EQ(paper.qp.type, "admm");
+  EXPECT_EQ(paper.qp.type, "ipm");
+  EXPECT_EQ(paper.qp.settings.eps_abs, 1e-8);
+  EXPECT_EQ(paper.timeopt.type, "min_scale");
   EXPECT_EQ(paper.robot.limits.v_max, 0.25);
   EXPECT_EQ(paper.robot.limits.a_max, 0.25);
   EXPECT_EQ(paper.map.unknown, UnknownPolicy::kOccupied);

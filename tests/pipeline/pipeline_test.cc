@@ -407,6 +407,7 @@ TEST(Pipeline, ImpossibleTimingIsAFailureStatusNotACrash) {
   // Durations planned for 50× the limits, and a retry far too small to recover.
   ConfigValue tree = PaperTree();
   Set(&tree, "timealloc.factor", "50");
+  Set(&tree, "timeopt.type", "single");  // the formulation's own retries, not min_scale
   Set(&tree, "formulation.time_scaling_retry.factor", "1.01");
   Set(&tree, "formulation.time_scaling_retry.max_tries", "1");
   const Pipeline fast = Pipeline::FromConfig(tree);
@@ -422,6 +423,7 @@ TEST(Pipeline, ImpossibleTimingIsAFailureStatusNotACrash) {
   // The brief's variant: a tiny v_max. Whatever the outcome, a success must be verified.
   ConfigValue slow_tree = PaperTree();
   Set(&slow_tree, "robot.v_max", "1e-6");
+  Set(&slow_tree, "timeopt.type", "single");
   Set(&slow_tree, "formulation.time_scaling_retry.max_tries", "1");
   Set(&slow_tree, "verification.max_samples", "100000");
   const Pipeline slow = Pipeline::FromConfig(slow_tree);
@@ -472,16 +474,16 @@ TEST(Pipeline, FinalQpIsTheProblemTheBackendSolved) {
               1e-12 * (1.0 + std::abs(r.qp.solution.objective)));
 
   // Too little time and no retry: the exported QP is the infeasible one, and a second
-  // backend (ipm, not the config's admm) certifies it infeasible as well.
+  // backend (admm, not the config's ipm) certifies it infeasible as well.
   ConfigValue tree = PaperTree();
   Set(&tree, "timealloc.factor", "50");
-  Set(&tree, "formulation.time_scaling_retry.max_tries", "0");
+  Set(&tree, "timeopt.type", "single");  // one solve of the allocation, no min_scale
   const Pipeline fast = Pipeline::FromConfig(tree);
   const PlanResult f = fast.Plan(prepared, home.start, home.goal);
   ASSERT_EQ(f.status, Status::kInfeasible) << f.message;
   ASSERT_TRUE(fast.BuildFinalQp(f, &problem, &error)) << error;
-  const std::unique_ptr<QpSolver> ipm = QpSolverRegistry().Create("ipm");
-  EXPECT_EQ(ipm->Solve(problem, QpSettings{}).status, Status::kInfeasible);
+  const std::unique_ptr<QpSolver> admm = QpSolverRegistry().Create("admm");
+  EXPECT_EQ(admm->Solve(problem, QpSettings{}).status, Status::kInfeasible);
 
   // Every formulation exports through the same interface: min_snap's QP, solved again by
   // its config's backend (kkt), gives the plan's coefficients and cost.
@@ -617,7 +619,7 @@ TEST(PlanJson, TrajectoryCsvPathAndCorridorDescribeThePlan) {
   const nlohmann::json j = PlanResultToJson(r);
   EXPECT_EQ(j["status"], "success");
   for (const std::string& stage : StageNames()) EXPECT_TRUE(j["stages"].contains(stage)) << stage;
-  EXPECT_EQ(j["qp"]["backend"], "admm");
+  EXPECT_EQ(j["qp"]["backend"], "ipm");
   EXPECT_EQ(j["metrics"]["cost"].get<double>(), r.metrics.cost);
   EXPECT_EQ(j["verification"]["passed"], true);
   const nlohmann::json flat = FlattenJson(j);
@@ -636,18 +638,12 @@ namespace {
 TEST(PipelineTimeOptimisation, MinTimeIsVerifiedAndNoSlowerThanTheRetries) {
   const Home& home = TheHome();
   auto plan = [&](const std::string& timeopt) {
-    ConfigValue tree = PaperTree();
-    Set(&tree, "qp.type", "ipm");
-    Set(&tree, "qp.eps_abs", "1e-8");
-    Set(&tree, "qp.eps_rel", "1e-8");
-    if (!timeopt.empty()) {
-      Set(&tree, "formulation.time_scaling_retry.max_tries", "0");
-      Set(&tree, "timeopt.type", timeopt);
-    }
+    ConfigValue tree = PaperTree();  // ipm at eps 1e-8
+    Set(&tree, "timeopt.type", timeopt);
     const Pipeline pipeline = Pipeline::FromConfig(tree);
     return pipeline.Plan(pipeline.Prepare(home.env.map), home.start, home.goal);
   };
-  const PlanResult retries = plan("");
+  const PlanResult retries = plan("scale_retry");
   const PlanResult scale = plan("min_scale");
   const PlanResult fastest = plan("min_time");
   for (const PlanResult* r : {&retries, &scale, &fastest}) {

@@ -101,7 +101,7 @@ TEST(PlanCommand, ExitCodesForBadInputAndFailedStages) {
   const std::string impossible = dir.Write(
       "impossible.yaml", "include: " + kSourceDir +
                              "/configs/paper.yaml\nname: impossible\ntimealloc: {factor: 50}\n"
-                             "formulation: {time_scaling_retry: {max_tries: 0}}\n");
+                             "timeopt: {type: single}\n");
   args = TurtlebotArgs();
   args.config = impossible;
   args.out_dir = dir.Path("failed");
@@ -124,7 +124,7 @@ TEST(PlanCommand, AFailedPlanWritesNoTrajectory) {
   ASSERT_TRUE(std::ifstream(dir.Path("out/trajectory.json")).good());
   const std::string stopped = dir.Write(
       "stopped.yaml", "include: " + kSourceDir +
-                          "/configs/paper.yaml\nname: stopped\nqp: {max_iter: 20}\n"
+                          "/configs/ablations/qp_admm.yaml\nname: stopped\nqp: {max_iter: 20}\n"
                           "formulation: {time_scaling_retry: {max_tries: 0}}\n");
   args.config = stopped;
   EXPECT_EQ(RunPlan(args, &out, &err), 1) << out << err;

@@ -1,0 +1,18 @@
+# The paper's planner as trajlab ran it before ipm became the default: the OSQP-style `admm`
+# backend at its default tolerances (1e-6) with blind x1.5 time-scaling retries. admm needs
+# 3 000-11 000 iterations on the complex home's corridor QPs (docs/bezier_corridor.md,
+# "Conditioning"), so it cannot afford min_scale's repeated solves at the 1e-8 that
+# verification near the limits asks for; the retries keep the allocation's slack instead.
+include: ../paper.yaml
+name: qp_admm
+timeopt: {type: single}
+formulation:
+  time_scaling_retry: {factor: 1.5, max_tries: 6}
+qp:
+  type: admm
+  eps_abs: 1.0e-6
+  eps_rel: 1.0e-6
+  # At the default 10 000 two of the 17 paper_ablation queries stopped at the limit; with
+  # 50 000 all 17 are solved. Tighter eps (1e-8) made admm hit it on the complex home's
+  # across-home query.
+  max_iter: 50000
