@@ -9,7 +9,7 @@
 //                         1..10 random reachable queries ≥ 3 m apart (bench/runner/
 //                         query_sampler.h). Counters: each stage's mean time (ms), status
 //                         (1 = success), segments, QP iterations.
-//   BM_PlanIpm/<query>    the same with qp.type = ipm (configs/ablations/qp_ipm.yaml).
+//   BM_PlanAdmm/<query>   the same with the admm ablation (configs/ablations/qp_admm.yaml).
 //   BM_Sweep/jobs:N       RunSweep of 200 runs (the paper config, 100 random queries on each
 //                         of two complex homes), rows written to a temporary folder.
 //                         Counter runs_per_s; real time.
@@ -100,14 +100,14 @@ void PlanWith(benchmark::State& state, const Pipeline& pipeline) {
                                                                      ToString(last.status)));
 }
 void BM_Plan(benchmark::State& state) { PlanWith(state, TheScene().pipeline); }
-// The same with the `ipm` backend (configs/ablations/qp_ipm.yaml; the map preparation does
+// The same with the `admm` ablation (configs/ablations/qp_admm.yaml; the map preparation does
 // not depend on the QP backend, so the scene's prepared map serves both).
-void BM_PlanIpm(benchmark::State& state) {
-  static const Pipeline ipm = Pipeline::FromFile(kSourceDir + "/configs/ablations/qp_ipm.yaml");
-  PlanWith(state, ipm);
+void BM_PlanAdmm(benchmark::State& state) {
+  static const Pipeline admm = Pipeline::FromFile(kSourceDir + "/configs/ablations/qp_admm.yaml");
+  PlanWith(state, admm);
 }
 BENCHMARK(BM_Plan)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlanIpm)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanAdmm)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
 
 void BM_Sweep(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));

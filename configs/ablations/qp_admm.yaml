@@ -1,8 +1,8 @@
 # The paper's planner as trajlab ran it before ipm became the default: the OSQP-style `admm`
 # backend at its default tolerances (1e-6) with blind x1.5 time-scaling retries. admm needs
-# 3 000-11 000 iterations on the complex home's corridor QPs (docs/bezier_corridor.md,
-# "Conditioning"), so it cannot afford min_scale's repeated solves at the 1e-8 that
-# verification near the limits asks for; the retries keep the allocation's slack instead.
+# 3 000-11 000 iterations on the complex home's corridor QPs at 1e-6 (docs/bezier_corridor.md,
+# "Conditioning"); this ablation keeps the single solve with retries that trajlab ran with
+# admm, so the backend comparison is the one earlier results were reported with.
 include: ../paper.yaml
 name: qp_admm
 timeopt: {type: single}

@@ -31,9 +31,11 @@ variants:
   - config: ../ablations/search_jps.yaml
   - config: ../ablations/search_theta_star.yaml
   - config: ../ablations/qp_ipopt.yaml
-  - config: ../ablations/qp_ipm.yaml
+  - config: ../ablations/qp_admm.yaml
   - config: ../ablations/qp_ipm_implicated_retry.yaml
   - config: ../ablations/qp_nlopt.yaml
   - config: ../ablations/qp_ceres.yaml
-  - config: ../ablations/timeopt_min_scale.yaml
+  - config: ../ablations/timeopt_scale_retry.yaml
+  - config: ../ablations/timeopt_scale_retry_uniform.yaml
   - config: ../ablations/timeopt_min_time.yaml
+  - config: ../ablations/timeopt_min_time_uniform.yaml

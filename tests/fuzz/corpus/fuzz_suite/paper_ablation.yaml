@@ -31,7 +31,7 @@ variants:
   - config: ../ablations/search_jps.yaml
   - config: ../ablations/search_theta_star.yaml
   - config: ../ablations/qp_ipopt.yaml
-  - config: ../ablations/qp_ipm.yaml
+  - config: ../ablations/qp_admm.yaml
   - config: ../ablations/qp_ipm_implicated_retry.yaml
   - config: ../ablations/qp_nlopt.yaml
   - config: ../ablations/qp_ceres.yaml
