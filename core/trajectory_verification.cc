@@ -70,7 +70,12 @@ void Observe(LimitCheck* check, const Value& value, double time, int segment) {
     check->time_s = time;
     check->segment = segment;
   }
-  check->max_norm = std::max(check->max_norm, value.norm());
+  const double norm = value.norm();
+  if (norm > check->max_norm || check->norm_segment < 0) {
+    check->max_norm = std::max(check->max_norm, norm);
+    check->norm_time_s = time;
+    check->norm_segment = segment;
+  }
 }
 
 // Control points of the r-th real-time hodograph of one segment's control points (D×(n+1)):
@@ -320,6 +325,7 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
   ExactChecks& exact = report.exact;
   exact.velocity.limit = v_max;
   exact.acceleration.limit = a_max;
+  exact.velocity.norm = exact.acceleration.norm = input.limits.norm;
   Eigen::MatrixXd velocity_points;
   Eigen::MatrixXd acceleration_points;
   Eigen::MatrixXd jerk_points;
@@ -368,6 +374,7 @@ TrajectoryVerificationReport TrajectoryVerifier::Run(
   if (options_.sampled) {
     report.sampled.velocity.limit = v_max;
     report.sampled.acceleration.limit = a_max;
+    report.sampled.velocity.norm = report.sampled.acceleration.norm = input.limits.norm;
     if (D == 2) {
       SampleTrajectory<2>(trajectory, input, options_.sample_spacing_s, bounds, &report);
     } else {
@@ -416,9 +423,25 @@ bool PassesVerification(const TrajectoryVerificationReport& report,
   for (const LimitCheck* check : {&exact.velocity, &exact.acceleration}) {
     if (check->relative_violation() > tolerances.limit_relative) {
       os << (check == &exact.velocity ? "velocity" : "acceleration")
-         << " control points of segment " << check->segment << " reach " << check->axis_ratio()
-         << " × the per-axis limit";
+         << " control points of segment " << check->judged_segment() << " reach "
+         << check->ratio()
+         << (check->norm == LimitNorm::kEuclidean ? " × the Euclidean limit (norm)"
+                                                  : " × the per-axis limit");
       return fail();
+    }
+  }
+  // The samples lie on the curve, inside the hulls: they cannot exceed the exact bound above,
+  // and are judged too so that a sampled excess is always reported as one.
+  if (report.sampled.samples > 0) {
+    for (const LimitCheck* check : {&report.sampled.velocity, &report.sampled.acceleration}) {
+      if (check->relative_violation() > tolerances.limit_relative) {
+        os << "sampled " << (check == &report.sampled.velocity ? "velocity" : "acceleration")
+           << " reaches " << check->ratio()
+           << (check->norm == LimitNorm::kEuclidean ? " × the Euclidean limit (norm)"
+                                                    : " × the per-axis limit")
+           << " at t = " << check->judged_time_s() << " s";
+        return fail();
+      }
     }
   }
   const double footprint_floor = report.footprint_radius_m - tolerances.footprint_m;

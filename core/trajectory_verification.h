@@ -17,9 +17,14 @@
 //  - Boundary: the error of p^(r)(0) and p^(r)(T) against given states.
 //
 // Eq. 8 limits each axis: a curve within ±v_max per axis may reach √2·v_max in Euclidean norm
-// (in 2-D). Both ratios are reported, never mixed.
+// (in 2-D). Both ratios are reported, never mixed; which one is JUDGED follows the limits'
+// norm (KinematicLimits::norm): per axis (the paper), or the Euclidean norm
+// (robot.limits: euclidean), where the exact check is max ‖hodograph control point‖ ≤ limit
+// (an upper bound of the curve's norm by the convex hull) and the sampled ‖v(t)‖, ‖a(t)‖ are
+// judged too.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -46,7 +51,8 @@ struct TrajectoryVerificationOptions {
 
 // What to check against; every part is optional.
 struct TrajectoryVerificationInput {
-  KinematicLimits limits;            // v_max / a_max > 0 give ratios; 0 = not checked
+  KinematicLimits limits;            // v_max / a_max > 0 give ratios; 0 = not checked;
+                                     // limits.norm says which ratio is judged
   std::vector<AxisAlignedBox> boxes;  // empty, or one per segment (segment j in box j)
   const DistanceField* field = nullptr;  // 2-D only; the map to measure clearance on
   const FootprintClearance* footprint = nullptr;  // 2-D only; the robot disc's obstacles
@@ -55,20 +61,29 @@ struct TrajectoryVerificationInput {
   Eigen::MatrixXd end_state;         // empty or D×(b+1): column r = p^(r)(T)
 };
 
-// One kinematic quantity (velocity or acceleration) against its per-axis limit.
+// One kinematic quantity (velocity or acceleration) against its limit, per axis or on the
+// Euclidean norm (`norm`, from the input's KinematicLimits).
 struct LimitCheck {
-  double limit = 0.0;     // the per-axis limit (0 = none given: ratios are 0)
+  double limit = 0.0;     // the limit (0 = none given: ratios are 0)
+  LimitNorm norm = LimitNorm::kAxis;  // what `limit` bounds: max_axis or max_norm
   double max_axis = 0.0;  // max |component| over axes (exact: over hodograph control points)
   double max_norm = 0.0;  // max Euclidean norm (exact: max norm of a control point, an upper
                           // bound by the convex hull; sampled: the sampled maximum)
   double time_s = 0.0;    // sampled: when max_axis occurs
   int segment = -1;       // where max_axis occurs
+  double norm_time_s = 0.0;  // sampled: when max_norm occurs
+  int norm_segment = -1;     // where max_norm occurs
 
   double axis_ratio() const { return limit > 0.0 ? max_axis / limit : 0.0; }
   double norm_ratio() const { return limit > 0.0 ? max_norm / limit : 0.0; }
-  // max(max_axis − limit, 0): in the quantity's units, and in multiples of the limit.
+  // The judged one of the two: axis_ratio() or norm_ratio() by `norm`.
+  double ratio() const { return norm == LimitNorm::kEuclidean ? norm_ratio() : axis_ratio(); }
+  int judged_segment() const { return norm == LimitNorm::kEuclidean ? norm_segment : segment; }
+  double judged_time_s() const { return norm == LimitNorm::kEuclidean ? norm_time_s : time_s; }
+  // max(max_axis − limit, 0): in the quantity's units.
   double axis_violation() const { return limit > 0.0 && max_axis > limit ? max_axis - limit : 0.0; }
-  double relative_violation() const { return limit > 0.0 ? axis_violation() / limit : 0.0; }
+  // max(judged maximum − limit, 0) in multiples of the limit (per axis or Euclidean by `norm`).
+  double relative_violation() const { return limit > 0.0 ? std::max(ratio() - 1.0, 0.0) : 0.0; }
 };
 
 struct ExactChecks {
@@ -127,7 +142,9 @@ struct TrajectoryVerificationReport {
 // Pass/fail thresholds for tests and metrics (issue 5's acceptance values as defaults).
 struct VerificationTolerances {
   double corridor_m = 1e-5;        // exact corridor violation, metres
-  double limit_relative = 1e-4;    // exact per-axis limit violation, multiples of the limit
+  double limit_relative = 1e-4;    // limit violation, multiples of the limit, judged per
+                                   // axis or on the norm by the limits' norm: on the
+                                   // hodograph control points (exact) and on the samples
   double min_clearance_m = 0.0;    // sampled clearance must be ≥ this (when a field is given)
   // Exact and sampled footprint distances must be ≥ ρ − this (with a footprint): the control
   // points may leave their boxes by corridor_m, so the default is the same.

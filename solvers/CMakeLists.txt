@@ -65,6 +65,7 @@ target_link_libraries(trajlab_formulations PUBLIC trajlab_qp trajlab_core Eigen3
 # (issue 5).
 target_sources(trajlab_formulations PRIVATE
   formulation/constraint_row.cc
+  formulation/limit_polygon.cc
   formulation/bezier_corridor.cc
   formulation/corridor_trajectory_optimizer.cc
 )

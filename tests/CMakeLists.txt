@@ -60,7 +60,8 @@ target_link_libraries(min_snap_test PRIVATE trajlab_formulations trajlab_qp traj
 trajlab_add_test(search_test frontends/search_test.cc bench/search_command_test.cc)
 target_link_libraries(search_test PRIVATE trajlab_frontends trajlab_commands)
 
-trajlab_add_test(bezier_corridor_test formulation/bezier_corridor_test.cc)
+trajlab_add_test(bezier_corridor_test formulation/bezier_corridor_test.cc
+                 formulation/euclidean_limits_test.cc)
 target_link_libraries(bezier_corridor_test PRIVATE trajlab_formulations trajlab_qp_backends
                       trajlab_corridor trajlab_frontends trajlab_timealloc trajlab_commands)
 

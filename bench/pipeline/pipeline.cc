@@ -463,6 +463,8 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
       if (v.has_boxes) m.corridor_violation_m = v.exact.corridor_violation_m;
       m.velocity_axis_ratio_exact = v.exact.velocity.axis_ratio();
       m.acceleration_axis_ratio_exact = v.exact.acceleration.axis_ratio();
+      m.velocity_norm_ratio_exact = v.exact.velocity.norm_ratio();
+      m.acceleration_norm_ratio_exact = v.exact.acceleration.norm_ratio();
       if (v.sampled.samples > 0) {
         if (v.has_boxes) m.corridor_distance_m = v.sampled.corridor_distance_own_m;
         if (v.has_field) m.min_clearance_m = v.sampled.min_clearance_m;

@@ -118,11 +118,15 @@ struct PlanMetrics {
   double corridor_violation_m = kNaN;     // exact, control points outside their box
   double corridor_distance_m = kNaN;      // sampled, outside the segment's own box
   double velocity_axis_ratio = kNaN;      // sampled max |v_d| / v_max (per axis)
-  double velocity_norm_ratio = kNaN;      // sampled max ‖v‖ / v_max (Euclidean, ≤ √2 ok)
+  double velocity_norm_ratio = kNaN;      // sampled max ‖v‖ / v_max (Euclidean; ≤ √2 with
+                                          // per-axis limits, ≤ 1 with euclidean ones)
   double acceleration_axis_ratio = kNaN;  // sampled max |a_d| / a_max
   double acceleration_norm_ratio = kNaN;  // sampled max ‖a‖ / a_max
   double velocity_axis_ratio_exact = kNaN;      // hodograph control points (upper bound)
   double acceleration_axis_ratio_exact = kNaN;
+  double velocity_norm_ratio_exact = kNaN;      // max ‖hodograph control point‖ / v_max: an
+  double acceleration_norm_ratio_exact = kNaN;  // upper bound of the sampled norm ratio (what
+                                                // robot.limits: euclidean keeps ≤ 1)
   Eigen::VectorXd continuity_jumps;  // per order 0..c: max jump at a joint (real time)
   double continuity_max_jump = kNaN;  // max of continuity_jumps
   double boundary_error = kNaN;       // max start/goal state error (all checked orders)

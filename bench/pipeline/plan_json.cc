@@ -52,7 +52,8 @@ json AxisRows(const Eigen::MatrixXd& m) {
 }
 
 json LimitJson(const LimitCheck& check) {
-  return {{"axis_ratio", Num(check.axis_ratio())},
+  return {{"judged", LimitNormName(check.norm)},
+          {"axis_ratio", Num(check.axis_ratio())},
           {"norm_ratio", Num(check.norm_ratio())},
           {"max_axis", Num(check.max_axis)},
           {"max_norm", Num(check.max_norm)}};
@@ -188,6 +189,8 @@ nlohmann::json PlanResultToJson(const PlanResult& r) {
                   {"acceleration_norm_ratio", Num(m.acceleration_norm_ratio)},
                   {"velocity_axis_ratio_exact", Num(m.velocity_axis_ratio_exact)},
                   {"acceleration_axis_ratio_exact", Num(m.acceleration_axis_ratio_exact)},
+                  {"velocity_norm_ratio_exact", Num(m.velocity_norm_ratio_exact)},
+                  {"acceleration_norm_ratio_exact", Num(m.acceleration_norm_ratio_exact)},
                   {"continuity_jumps", Vector(m.continuity_jumps)},
                   {"continuity_max_jump", Num(m.continuity_max_jump)},
                   {"boundary_error", Num(m.boundary_error)}};

@@ -67,9 +67,12 @@ std::string FullReport(const PlanResult& r) {
         << " s, length " << Number(m.length_m) << " m, " << m.segments << " segments\n";
     out << "violations: corridor " << Number(m.corridor_violation_m, 3)
         << " m (exact), v/v_max " << Number(m.velocity_axis_ratio_exact) << " per axis (exact), "
-        << Number(m.velocity_norm_ratio) << " Euclidean; a/a_max "
+        << Number(m.velocity_norm_ratio_exact) << " Euclidean (exact), "
+        << Number(m.velocity_norm_ratio) << " Euclidean (sampled); a/a_max "
         << Number(m.acceleration_axis_ratio_exact) << " per axis (exact), "
-        << Number(m.acceleration_norm_ratio) << " Euclidean; min clearance "
+        << Number(m.acceleration_norm_ratio_exact) << " Euclidean (exact), "
+        << Number(m.acceleration_norm_ratio) << " Euclidean (sampled); limits "
+        << LimitNormName(r.verification.exact.velocity.norm) << "; min clearance "
         << Number(m.min_clearance_m) << " m; continuity jump " << Number(m.continuity_max_jump, 3)
         << "; boundary error " << Number(m.boundary_error, 3) << "\n";
     out << "shape: " << m.steep_turns << " steep turns (path), " << m.smooth_turns

@@ -93,12 +93,25 @@ RobotConfig ReadRobotSection(const ConfigValue* section, ConfigSchema* schema) {
                            "search and corridor generation");
   KinematicLimits& l = config.limits;
   l.v_max = r.Number("v_max", l.v_max, NumberRange::Positive(), "m/s",
-                     "per-axis speed limit (eq. 8; paper §3: 0.25)");
+                     "speed limit, per axis or on the norm by `limits` (eq. 8; paper §3: 0.25)");
   l.a_max = r.Number("a_max", l.a_max, NumberRange::Positive(), "m/s²",
-                     "per-axis acceleration limit (eq. 8; paper §3: 0.25)");
+                     "acceleration limit, per axis or on the norm by `limits` (eq. 8; paper "
+                     "§3: 0.25)");
   l.j_max = r.Number("j_max", l.j_max, NumberRange::NonNegative(), "m/s³",
                      "jerk limit (0 = none): used by the cosine allocator and by "
                      "formulation.limit_jerk");
+  const std::string norm = r.Choice(
+      "limits", LimitNormName(l.norm), LimitNormNames(),
+      "what v_max, a_max (and j_max) bound: axis = every component (eq. 8, the paper); "
+      "euclidean = the norm ‖v‖, ‖a‖ (2-D; bezier_corridor keeps the hodograph control "
+      "points in the inscribed limit_polygon_sides-gon: conservative by cos(π/K))");
+  ParseLimitNorm(norm, &l.norm);
+  l.polygon_sides = r.Integer(
+      "limit_polygon_sides", l.polygon_sides, KinematicLimits::kMinPolygonSides,
+      KinematicLimits::kMaxPolygonSides,
+      "limits: euclidean: sides K of the regular polygon inscribed in each limit's disc that "
+      "bezier_corridor's rows keep every hodograph control point in (K/2 rows per point for "
+      "even K; ignored with limits: axis)");
   r.RequireValid(l);
   r.Finish();
   return config;
@@ -204,8 +217,9 @@ VerificationStageConfig ReadVerificationSection(const ConfigValue* section,
   t.corridor_m = r.Number("corridor_tolerance", t.corridor_m, NumberRange::NonNegative(), "m",
                           "exact corridor violation allowed (bezier_corridor)");
   t.limit_relative = r.Number("limit_tolerance", t.limit_relative, NumberRange::NonNegative(),
-                              "× limit", "exact per-axis limit violation allowed "
-                                         "(bezier_corridor)");
+                              "× limit", "limit violation allowed, per axis or on the "
+                                         "norm by robot.limits, on the hodograph control "
+                                         "points (exact) and the samples (bezier_corridor)");
   t.min_clearance_m = r.Number("min_clearance", t.min_clearance_m, NumberRange::Any(), "m",
                                "sampled clearance on the original map must be ≥ this "
                                "(bezier_corridor)");

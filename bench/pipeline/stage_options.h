@@ -39,7 +39,8 @@ struct MapStageConfig {
   int max_cells = 100000000;       // larger maps are rejected when loaded (map_limits.h)
 };
 
-// `robot`: a disc robot and its per-axis limits (paper §3: v_max = a_max = 0.25).
+// `robot`: a disc robot and its limits (paper §3: v_max = a_max = 0.25), per axis (eq. 8)
+// or on the Euclidean norm (`limits: euclidean`).
 struct RobotConfig {
   double radius = 0.2;  // m, ≥ 0: the map is inflated by this before search and corridor
   KinematicLimits limits = [] {

@@ -1,6 +1,7 @@
 #include "solvers/formulation/bezier_corridor.h"
 
 #include "core/polynomial_trajectory.h"
+#include "solvers/formulation/limit_polygon.h"
 
 #include <algorithm>
 #include <cmath>
@@ -105,6 +106,19 @@ bool BezierCorridorInput::IsValid(std::string* why) const {
   if (options.limit_jerk && !positive(limits.j_max)) {
     return fail("limit_jerk needs a finite limits.j_max > 0");
   }
+  if (limits.euclidean()) {
+    if (D != 2) {
+      os << "Euclidean limits (limits.norm = euclidean) need a 2-D problem, this one is " << D
+         << "-D (use per-axis limits)";
+      return fail(os.str());
+    }
+    if (limits.polygon_sides < KinematicLimits::kMinPolygonSides ||
+        limits.polygon_sides > KinematicLimits::kMaxPolygonSides) {
+      os << "limits.polygon_sides = " << limits.polygon_sides << " must lie in "
+         << KinematicLimits::kMinPolygonSides << ".." << KinematicLimits::kMaxPolygonSides;
+      return fail(os.str());
+    }
+  }
   return true;
 }
 
@@ -199,6 +213,12 @@ class RowWriter {
   RowLabel label_;
 };
 
+RowLabel::Kind HodographKind(int order) {
+  return order == 1   ? RowLabel::Kind::kVelocity
+         : order == 2 ? RowLabel::Kind::kAcceleration
+                      : RowLabel::Kind::kJerk;
+}
+
 std::string DescribePoint(const Eigen::VectorXd& p) {
   std::ostringstream os;
   os << "(";
@@ -283,18 +303,34 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
       return report(Status::kInfeasible, os.str());
     }
   }
-  // The first (last) hodograph control point IS the boundary derivative.
+  // The first (last) hodograph control point IS the boundary derivative: it must meet the
+  // rows of eq. 8 whatever the durations (per axis: |g_d| ≤ limit; Euclidean: g in the
+  // limit polygon, which needs ‖g‖ ≤ limit and, away from the vertices, a little less).
   const double hodograph_limit[3] = {opt.limit_velocity ? input.limits.v_max : INFINITY,
                                      opt.limit_acceleration ? input.limits.a_max : INFINITY,
                                      opt.limit_jerk ? input.limits.j_max : INFINITY};
+  const bool euclidean = input.limits.euclidean();
+  const int sides = input.limits.polygon_sides;
   for (int r = 1; r <= std::min(b, 3); ++r) {
-    for (int d = 0; d < D; ++d) {
-      for (const Eigen::MatrixXd* state : {&start_derivatives, &end_derivatives}) {
+    for (const Eigen::MatrixXd* state : {&start_derivatives, &end_derivatives}) {
+      const char* end = state == &start_derivatives ? "start" : "end";
+      if (euclidean) {
+        const Eigen::Vector2d g = state->col(r - 1);
+        if (std::isfinite(hodograph_limit[r - 1]) &&
+            LimitPolygonRatio(sides, hodograph_limit[r - 1], g) > 1.0) {
+          std::ostringstream os;
+          os << end << " derivative " << r << " " << DescribePoint(g) << " has norm "
+             << g.norm() << ": outside the " << sides << "-gon inscribed in the limit disc of "
+             << "radius " << hodograph_limit[r - 1] << " (Euclidean limits, eq. 8)";
+          return report(Status::kInfeasible, os.str());
+        }
+        continue;
+      }
+      for (int d = 0; d < D; ++d) {
         if (std::abs((*state)(d, r - 1)) > hodograph_limit[r - 1]) {
           std::ostringstream os;
-          os << (state == &start_derivatives ? "start" : "end") << " derivative " << r
-             << " on " << AxisName(d) << " is " << (*state)(d, r - 1) << ", beyond the limit "
-             << hodograph_limit[r - 1];
+          os << end << " derivative " << r << " on " << AxisName(d) << " is "
+             << (*state)(d, r - 1) << ", beyond the limit " << hodograph_limit[r - 1];
           return report(Status::kInfeasible, os.str());
         }
       }
@@ -447,9 +483,13 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
   // ---- rows
   const int hodograph_orders[3] = {opt.limit_velocity ? 1 : 0, opt.limit_acceleration ? 2 : 0,
                                    opt.limit_jerk ? 3 : 0};
+  // Eq. 8's rows per hodograph control point: one per axis, or those of the limit polygon.
+  const std::vector<LimitPolygonRow> polygon =
+      euclidean ? LimitPolygonRows(sides) : std::vector<LimitPolygonRow>();
+  const std::size_t limit_rows_per_point = euclidean ? polygon.size() : static_cast<std::size_t>(D);
   std::size_t rows = static_cast<std::size_t>(h) * D * (n + 1);
   for (int r : hodograph_orders) {
-    if (r != 0) rows += static_cast<std::size_t>(h) * D * (n + 1 - r);
+    if (r != 0) rows += static_cast<std::size_t>(h) * limit_rows_per_point * (n + 1 - r);
   }
   if (!eliminated_) {
     rows += 2 * static_cast<std::size_t>(D) * (b + 1) + static_cast<std::size_t>(h - 1) * D * (c + 1);
@@ -496,17 +536,37 @@ Status BezierCorridorFormulation::Build(const BezierCorridorInput& input, QpProb
         if (!writer.End()) return violated(writer.label());
       }
       // Eq. 8: |n!/(n−r)! T^(−r) Δ^r c_i| ≤ limit_r, written as |Δ^r c_i| ≤ limit_r T^r (n−r)!/n!.
+      if (euclidean) continue;  // the polygon rows below hold both axes at once
       for (int r : hodograph_orders) {
         if (r == 0) continue;
-        const RowLabel::Kind kind = r == 1   ? RowLabel::Kind::kVelocity
-                                    : r == 2 ? RowLabel::Kind::kAcceleration
-                                             : RowLabel::Kind::kJerk;
         const double bound = hodograph_limit[r - 1] * std::pow(T, r) / FallingFactorial(n, r);
         for (int i = 0; i + r <= n; ++i) {
           // With elimination, Δ^r c_{j,0} = ρ^r Δ^r c_{j−1,n−r}: segment j−1's last row.
           if (eliminated_ && j > 0 && i == 0 && r <= c) continue;
-          writer.Begin(-bound, bound, {kind, j, d, i});
+          writer.Begin(-bound, bound, {HodographKind(r), j, d, i});
           writer.AddDifference(j, d, i, r, 1.0);
+          if (!writer.End()) return violated(writer.label());
+        }
+      }
+    }
+    if (!euclidean) continue;
+    // Eq. 8 with Euclidean limits (limit_polygon.h): every hodograph control point in the
+    // K-gon inscribed in the disc of radius limit_r, n·Δ^r c_i ≤ limit_r cos(π/K) T^r (n−r)!/n!
+    // (and ≥ −that for the two-sided rows of an even K). The rows mix both axes; the
+    // elimination's omitted row is the same (Δ^r c_{j,0} = ρ^r Δ^r c_{j−1,n−r} on both axes).
+    const double inradius = LimitPolygonInradius(sides);
+    for (int r : hodograph_orders) {
+      if (r == 0) continue;
+      const double bound =
+          hodograph_limit[r - 1] * inradius * std::pow(T, r) / FallingFactorial(n, r);
+      for (int i = 0; i + r <= n; ++i) {
+        if (eliminated_ && j > 0 && i == 0 && r <= c) continue;
+        for (std::size_t f = 0; f < polygon.size(); ++f) {
+          RowLabel label{HodographKind(r), j, 0, i};
+          label.face = static_cast<int>(f);
+          writer.Begin(polygon[f].two_sided ? -bound : -INFINITY, bound, label);
+          writer.AddDifference(j, 0, i, r, polygon[f].normal.x());
+          writer.AddDifference(j, 1, i, r, polygon[f].normal.y());
           if (!writer.End()) return violated(writer.label());
         }
       }

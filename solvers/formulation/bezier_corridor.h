@@ -1,6 +1,6 @@
 // Formulation `bezier_corridor` (paper §2.3, eqs. 5–12): the piecewise Bezier curve whose
-// segment j stays in corridor box j for its duration T_j, inside the robot's per-axis velocity
-// and acceleration limits, that minimises Σ_j ∫ ‖p^(k)(t)‖² dt (k = 4: snap), as one sparse QP
+// segment j stays in corridor box j for its duration T_j, inside the robot's velocity and
+// acceleration limits (per axis as in eq. 8, or on the Euclidean norm), that minimises Σ_j ∫ ‖p^(k)(t)‖² dt (k = 4: snap), as one sparse QP
 // in the common form of solvers/qp/qp_problem.h.
 //
 // Segment j is p(t) = Σ_i c_{j,·,i} b_{n,i}(τ), τ = (t − t_j)/T_j ∈ [0, 1] (eq. 5), with
@@ -50,6 +50,13 @@
 //                          (with elimination, the order-r ≤ c row of point 0 of segment
 //                          j ≥ 1 is omitted: it is the last order-r row of segment j−1 times
 //                          ρ^r, bound included)
+//   Euclidean limits (limits.norm = euclidean, 2-D; solvers/formulation/limit_polygon.h):
+//                          instead of the per-axis rows of each order r, after both axes'
+//                          corridor rows of segment j, for every point i (same omission) and
+//                          every row f of the K-gon inscribed in the disc of radius limit_r:
+//                          n_f·Δ^r c_i ≤ limit_r cos(π/K) T^r (n−r)!/n! (two-sided for even K),
+//                          so ‖p^(r)(t)‖ ≤ limit_r on the whole segment (convex hull),
+//                          conservative by at most the factor cos(π/K);
 //   start/end (eq. 9):     Δ^r c_0 (of segment 0) = g0_r · T_0^r (n−r)!/n!, r = 0..b,
 //                          and the same with the last r+1 control points of segment h−1;
 //   continuity (eq. 10):   (T̄/T_j)^r Δ^r c_{j,n−r} − (T̄/T_{j+1})^r Δ^r c_{j+1,0} = 0,
@@ -109,7 +116,9 @@ struct BezierCorridorInput {
   Eigen::VectorXd goal;               // D: p(T), metres (in box h−1 after the margin)
   Eigen::MatrixXd start_derivatives;  // D×b: column r−1 = p^(r)(0), r = 1..b; empty = rest
   Eigen::MatrixXd end_derivatives;    // D×b: the same at the final time; empty = rest
-  KinematicLimits limits;             // per-axis bounds of eq. 8 (only those enabled)
+  KinematicLimits limits;             // the bounds of eq. 8 (only those enabled), per axis
+                                      // or, with limits.norm = euclidean (D = 2 only), on
+                                      // the norm through the limits.polygon_sides-gon
   BezierCorridorOptions options;
 
   int dimension() const { return static_cast<int>(start.size()); }
@@ -118,8 +127,9 @@ struct BezierCorridorInput {
   Eigen::MatrixXd EndDerivatives() const;
 
   // The contract: options valid, D ≥ 1, h ≥ 1, as many boxes as durations, every box of
-  // dimension D with min ≤ max, finite values, boundary matrices empty or D×b, and the limits
-  // that the enabled constraints need valid. A geometric impossibility (start outside box 0,
+  // dimension D with min ≤ max, finite values, boundary matrices empty or D×b, the limits
+  // that the enabled constraints need valid, and D = 2 with a valid polygon_sides for
+  // Euclidean limits. A geometric impossibility (start outside box 0,
   // a box emptied by the margin) is not a contract violation: Build reports it as infeasible.
   bool IsValid(std::string* why) const;
 };
@@ -136,7 +146,8 @@ class BezierCorridorFormulation {
   // contract, kInfeasible (with where) when it is geometrically impossible before any solve:
   // start or goal outside its box, a box with no room left after the margin, a boundary
   // velocity or acceleration beyond an enabled limit, or two consecutive boxes (after the
-  // margin) that do not intersect.
+  // margin) that do not intersect. (With Euclidean limits a boundary derivative is beyond
+  // the limit when it lies outside the limit polygon.)
   Status Build(const BezierCorridorInput& input, QpProblem* problem, std::string* message);
 
   // The trajectory of a solution x of the last built QP (size num_variables()):

@@ -107,11 +107,11 @@ CorridorTrajectoryOptimizerOptions ReadBezierCorridorOptions(ConfigReader& r) {
   o.margin = r.Number("margin", o.margin, NumberRange::NonNegative(), "m",
                       "every box is shrunk by this on every side (eq. 7)");
   o.limit_velocity = r.Bool("limit_velocity", o.limit_velocity,
-                            "velocity hodograph within ±v_max per axis (eq. 8)");
+                            "velocity hodograph within v_max (eq. 8; per axis or on the norm by robot.limits)");
   o.limit_acceleration = r.Bool("limit_acceleration", o.limit_acceleration,
-                                "acceleration hodograph within ±a_max per axis (eq. 8)");
+                                "acceleration hodograph within a_max (eq. 8; per axis or on the norm by robot.limits)");
   o.limit_jerk = r.Bool("limit_jerk", o.limit_jerk,
-                        "jerk hodograph within ±j_max per axis (needs robot.j_max > 0)");
+                        "jerk hodograph within j_max, per axis or on the norm by robot.limits (needs robot.j_max > 0)");
   o.normalize_objective =
       r.Bool("normalize_objective", o.normalize_objective,
              "divide the objective by its scale so backend tolerances mean something");

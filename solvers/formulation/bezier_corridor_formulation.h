@@ -3,7 +3,8 @@
 // hodograph bounds, continuity up to jerk, solved by CorridorTrajectoryOptimizer (build →
 // solve → recover, with its time_scaling_retry). Its segments join the corridor's junction
 // centres (one segment per box), and verification judges the boxes (exactly, on the control
-// points) and the limits it enforces.
+// points) and the limits it enforces (per axis, or on the norm with robot.limits: euclidean:
+// the hodograph control points' norms, an upper bound of the curve's).
 #pragma once
 
 #include "core/config/config_reader.h"

@@ -32,8 +32,13 @@ std::string DescribeRow(const RowLabel& label) {
     case RowLabel::Kind::kVelocity:
     case RowLabel::Kind::kAcceleration:
     case RowLabel::Kind::kJerk:
-      os << "segment " << label.segment << ", " << KindName(label.kind) << " "
-         << AxisName(label.axis) << ", control point " << label.index;
+      os << "segment " << label.segment << ", " << KindName(label.kind) << " ";
+      if (label.face >= 0 && label.kind != RowLabel::Kind::kCorridor) {
+        os << "norm (polygon row " << label.face << ")";
+      } else {
+        os << AxisName(label.axis);
+      }
+      os << ", control point " << label.index;
       break;
     case RowLabel::Kind::kStart:
     case RowLabel::Kind::kEnd:

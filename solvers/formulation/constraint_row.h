@@ -14,6 +14,10 @@ struct RowLabel {
   int segment = 0;  // segment j (for kContinuity: the joint between j and j + 1)
   int axis = 0;     // d
   int index = 0;    // control point i (corridor, hodographs) or derivative order r
+  // A hodograph row of a Euclidean limit (robot.limits: euclidean): which row of the
+  // limit polygon (solvers/formulation/limit_polygon.h) it is; `axis` is then unused.
+  // -1: a per-axis row (or not a hodograph row).
+  int face = -1;
   bool is_equality() const {
     return kind == Kind::kStart || kind == Kind::kEnd || kind == Kind::kContinuity;
   }
@@ -22,7 +26,8 @@ struct RowLabel {
 // "x", "y", "z" ("axis" beyond three dimensions).
 const char* AxisName(int axis);
 
-// "segment 3, velocity y, control point 2", "joint 4|5, continuity of order 1, x", ...
+// "segment 3, velocity y, control point 2", "segment 3, velocity norm (polygon row 5),
+// control point 2", "joint 4|5, continuity of order 1, x", ...
 std::string DescribeRow(const RowLabel& label);
 
 // One row of an infeasible QP that the evidence points at.

@@ -111,6 +111,31 @@ TEST(PipelineConfig, UnknownTypeListsTheAllowedOnes) {
             "box_inflation, none");
 }
 
+// robot.limits (issue 15): axis by default (the paper), euclidean with its polygon; an
+// unknown value lists the accepted ones, a polygon size out of range states the range.
+TEST(PipelineConfig, RobotLimitsShapeAndPolygonSides) {
+  const PipelineConfig base = ReadPipelineConfig(ParseConfigText(kBase, "cfg.yaml"));
+  EXPECT_EQ(base.robot.limits.norm, LimitNorm::kAxis);
+  EXPECT_EQ(base.robot.limits.polygon_sides, 16);
+  std::string text = kBase;
+  text.replace(text.find("  a_max: 0.25\n"), 14,
+               "  a_max: 0.25\n  limits: euclidean\n  limit_polygon_sides: 32\n");
+  const PipelineConfig euclidean = ReadPipelineConfig(ParseConfigText(text, "cfg.yaml"));
+  EXPECT_EQ(euclidean.robot.limits.norm, LimitNorm::kEuclidean);
+  EXPECT_EQ(euclidean.robot.limits.polygon_sides, 32);
+  EXPECT_EQ(ErrorOfEdited("  a_max: 0.25\n", "  a_max: 0.25\n  limits: foo\n"),
+            "cfg.yaml:6:11: robot.limits: unknown value 'foo'; allowed: axis, euclidean");
+  EXPECT_EQ(ErrorOfEdited("  a_max: 0.25\n",
+                          "  a_max: 0.25\n  limits: euclidean\n  limit_polygon_sides: 2\n"),
+            "cfg.yaml:7:24: robot.limit_polygon_sides: 2 is out of range (allowed: [4, 1024])");
+  EXPECT_NE(ErrorOfEdited("  a_max: 0.25\n", "  a_max: 0.25\n  limit_polygon_sides: 2000\n")
+                .find("out of range (allowed: [4, 1024])"),
+            std::string::npos);
+  EXPECT_NE(ErrorOfEdited("  a_max: 0.25\n", "  a_max: 0.25\n  limit_polygon_sides: 8.5\n")
+                .find("expected an integer"),
+            std::string::npos);
+}
+
 TEST(PipelineConfig, UnknownKeyNamesFileLineAndAllowedKeys) {
   EXPECT_EQ(ErrorOfEdited("  type: admm\n", "  type: admm\n  rhoo: 2\n"),
             "cfg.yaml:18:9: unknown key 'rhoo' in qp; allowed: adaptive_rho, "
@@ -408,7 +433,17 @@ TEST(ShippedConfigs, AllValidate) {
   EXPECT_EQ(paper.timeopt.type, "min_scale");
   EXPECT_EQ(paper.robot.limits.v_max, 0.25);
   EXPECT_EQ(paper.robot.limits.a_max, 0.25);
+  EXPECT_EQ(paper.robot.limits.norm, LimitNorm::kAxis);  // eq. 8 as in the paper
   EXPECT_EQ(paper.map.unknown, UnknownPolicy::kOccupied);
+  // The recommended planner: min_time durations under Euclidean limits (GCOPTER's setting).
+  const PipelineConfig fast = LoadPipelineConfig(kSourceDir + "/configs/fast.yaml");
+  EXPECT_EQ(fast.robot.limits.norm, LimitNorm::kEuclidean);
+  EXPECT_EQ(fast.timeopt.type, "min_time");
+  const PipelineConfig ablation =
+      LoadPipelineConfig(kSourceDir + "/configs/ablations/limits_euclidean.yaml");
+  EXPECT_EQ(ablation.robot.limits.norm, LimitNorm::kEuclidean);
+  EXPECT_EQ(ablation.qp.type, paper.qp.type);
+  EXPECT_EQ(ablation.timeopt.type, paper.timeopt.type);
 }
 
 }  // namespace
