@@ -9,6 +9,7 @@ configure_file(build_info.cc.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc @ONLY)
 
 add_library(trajlab_core STATIC
   status.cc
+  deadline.cc
   grid_map.cc
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc
 )

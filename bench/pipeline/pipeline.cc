@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/deadline.h"
 #include "core/inflation.h"
 #include "core/overshoot.h"
 #include "core/stopwatch.h"
@@ -113,6 +114,15 @@ class StageLog {
 };
 
 double MaxOf(const Eigen::VectorXd& v) { return v.size() ? v.maxCoeff() : 0.0; }
+
+// The message of a stage ended by the plan's time limit: the limit, the time spent, and what
+// the stage said (`detail`, e.g. where the search stopped).
+std::string PlanTimeLimitMessage(const Deadline& deadline, const std::string& detail) {
+  char text[160];
+  std::snprintf(text, sizeof(text), "plan.time_limit of %.6g s reached after %.6g s",
+                deadline.limit_s(), deadline.Elapsed());
+  return std::string(text) + (detail.empty() ? "" : ": " + detail);
+}
 
 }  // namespace
 
@@ -256,6 +266,8 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
                           const Eigen::Vector2d& goal, PlanWorkspace* workspace) const {
   const Stopwatch total;
   const PipelineConfig& c = config_;
+  const Deadline deadline =
+      c.plan.has_time_limit() ? Deadline::After(c.plan.time_limit_s) : Deadline();
   // The stage instances of this call: the workspace's (rebuilt when it served another
   // pipeline), or fresh ones.
   PlanWorkspace local;
@@ -289,6 +301,22 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
     r.total_time_s = total.Seconds();
     return std::move(r);
   };
+  // Ends the plan at `stage`, before it starts, when the time limit has passed.
+  auto out_of_time = [&](const char* stage) {
+    if (!deadline.Expired()) return false;
+    log.Record(stage, Status::kTimeLimit,
+               PlanTimeLimitMessage(deadline, "the stage did not start"), 0.0);
+    r.time_limited = true;
+    return true;
+  };
+  // A stage that ended kTimeLimit because of the plan's deadline (not, e.g., a QP's own
+  // qp.time_limit) says so.
+  auto attribute = [&](StageRecord& record) {
+    if (record.status == Status::kTimeLimit && deadline.Expired()) {
+      record.message = PlanTimeLimitMessage(deadline, record.message);
+      r.time_limited = true;
+    }
+  };
 
   // ---- input
   {
@@ -300,17 +328,19 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
 
   // ---- search (on the inflated map: the robot is a point there)
   r.search = w.search_->Search(inflated, prepared.map.WorldToCell(start),
-                               prepared.map.WorldToCell(goal));
-  log.Record("search", r.search.status, r.search.message, r.search.time_s);
+                               prepared.map.WorldToCell(goal), deadline);
+  attribute(log.Record("search", r.search.status, r.search.message, r.search.time_s));
   if (r.search.status != Status::kSuccess) return finish();
 
   // ---- simplify
+  if (out_of_time("simplify")) return finish();
   r.simplified = w.simplifier_->Simplify(inflated, r.search.cells);
   log.Record("simplify", r.simplified.status, r.simplified.message, r.simplified.time_s);
   if (r.simplified.status != Status::kSuccess) return finish();
 
   // ---- corridor (on the dense path, before simplification: paper Fig. 2)
   if (traits.needs_corridor) {
+    if (out_of_time("corridor")) return finish();
     const Stopwatch watch;
     std::string message;
     Status status = Status::kSuccess;
@@ -333,8 +363,12 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
   const FormulationInput input = MakeFormulationInput(r);
   r.segment_points = formulation.SegmentPoints(input);
   const QpSolver& solver = *w.solver_;
+  QpSettings settings = c.qp.settings;
+  settings.deadline = deadline;  // every QP solve of this plan gets at most the time left
   {
+    if (out_of_time("timealloc")) return finish();
     TimeAllocator& allocator = *w.allocator_;
+    bool costs_cut_short = false;  // a cost evaluation found the time limit passed
     if (allocator.needs_trajectory_cost()) {
       // refine: the cost of a duration vector T is the formulation's optimum reached from T,
       // including any re-solves it makes (the final solve from the chosen T repeats them,
@@ -343,8 +377,12 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
       const double time_weight = allocator.time_weight();
       allocator.set_trajectory_cost(
           [&, time_weight](const std::vector<double>& durations) -> std::optional<double> {
+            if (deadline.Expired()) {
+              costs_cut_short = true;
+              return std::nullopt;
+            }
             const FormulationResult result =
-                formulation.Optimize(input, durations, solver, c.qp.settings);
+                formulation.Optimize(input, durations, solver, settings);
             if (result.status != Status::kSuccess) return std::nullopt;
             double given = 0.0, used = 0.0;
             for (double d : durations) given += d;
@@ -354,7 +392,14 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
     }
     r.allocation = allocator.Allocate(r.segment_points, c.robot.limits);
     allocator.set_trajectory_cost(nullptr);  // it refers to this call's locals
-    log.Record("timealloc", r.allocation.status, r.allocation.message, r.allocation.time_s);
+    if (costs_cut_short && r.allocation.status == Status::kSuccess) {
+      // Its search over durations was cut short: the plan ends here.
+      r.allocation.status = Status::kTimeLimit;
+      r.allocation.message = allocator.name() + " stopped evaluating trajectory costs after " +
+                             std::to_string(r.allocation.cost_evaluations) + " evaluations";
+    }
+    attribute(log.Record("timealloc", r.allocation.status, r.allocation.message,
+                         r.allocation.time_s));
     if (r.allocation.status != Status::kSuccess) return finish();
   }
 
@@ -363,11 +408,12 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
   // judged by the time optimisers' accept check and by the final verification.
   const FootprintClearance footprint(prepared.map, prepared.field.outside_is_blocked());
   {
+    if (out_of_time("formulation")) return finish();
     TimeOptimizationProblem problem;
     problem.formulation = &formulation;
     problem.input = &input;
     problem.solver = &solver;
-    problem.settings = c.qp.settings;
+    problem.settings = settings;
     problem.allocated = r.allocation.durations;
     // An answer is kept only when the exact (hull) part of the final verification passes it:
     // limits, corridor boxes and the footprint on each segment's control-point rectangle
@@ -385,10 +431,11 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
     };
     FormulationResult result = time_optimizer_->Optimize(problem);
     const bool solved = result.solved();
-    log.Record("formulation", solved ? Status::kSuccess : result.status,
-               solved ? std::string() : result.message,
-               std::max(0.0, result.total_time_s - result.solve_time_s));
-    if (solved) log.Record("qp", result.status, result.message, result.solve_time_s);
+    attribute(log.Record("formulation", solved ? Status::kSuccess : result.status,
+                         solved ? std::string() : result.message,
+                         std::max(0.0, result.total_time_s - result.solve_time_s)));
+    if (solved) attribute(log.Record("qp", result.status, result.message, result.solve_time_s));
+    if (result.time_limited) r.time_limited = true;  // (success: a kept verified answer)
     r.qp = std::move(result.qp);
     r.durations = std::move(result.durations);
     r.trajectory = std::move(result.trajectory);

@@ -20,7 +20,16 @@
 //     metrics      costs, length, turns, overshoot, clearance, limit ratios (docs/metrics.md).
 //
 // Failures are statuses, never exceptions: the result names the first stage that did not
-// succeed and carries its message; every stage that ran keeps its output. A stage that ends
+// succeed and carries its message; every stage that ran keeps its output.
+//
+// Time limit (plan.time_limit, docs/reliability.md): the plan keeps a Deadline from the start
+// of Plan(). It is checked before search, simplify, corridor, timealloc and formulation (an
+// expired one ends the plan there with status time_limit), inside the path search, and by
+// the time optimiser before each QP solve (each solve gets the time remaining as its QP time
+// limit; refine's cost evaluations too). A time optimiser stopped with a verified answer
+// returns it: the plan goes on and may succeed, with PlanResult::time_limited set and the qp
+// stage's message saying so. Verification and metrics, bounded by verification.max_samples,
+// always run on a trajectory that was produced. A stage that ends
 // with a trajectory that is only approximate (a QP within its iteration limit, residuals
 // above tolerance) still lets verification and metrics run, so a failing row still shows
 // what was produced.
@@ -163,6 +172,9 @@ struct PlanResult {
   TrajectoryVerificationReport verification;
   bool verification_passed = false;
   std::string verification_failure;  // PassesVerification's reason when not passed
+  // plan.time_limit cut a stage short: the status is time_limit, or (a time optimiser that
+  // kept its best verified answer) the plan went on with a valid, only slower, trajectory.
+  bool time_limited = false;
   PlanMetrics metrics;
   double total_time_s = 0.0;
 

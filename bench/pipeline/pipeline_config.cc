@@ -98,8 +98,8 @@ void CheckStageCombination(const ConfigValue& root, const PipelineConfig& c) {
 
 const std::vector<std::string>& PipelineConfigSections() {
   static const std::vector<std::string> sections = {
-      "name",      "map",         "robot", "search",       "simplify", "corridor",
-      "timealloc", "formulation", "qp",    "timeopt", "verification", "metrics"};
+      "name",        "plan", "map",     "robot",        "search",  "simplify", "corridor",
+      "timealloc", "formulation", "qp", "timeopt", "verification", "metrics"};
   return sections;
 }
 
@@ -136,6 +136,7 @@ PipelineConfig ReadPipelineConfig(const ConfigValue& root) {
                       name->ToFlowText() + "'");
   }
   c.name = name->scalar();
+  c.plan = ReadPlanSection(root.Find("plan"));
   c.map = ReadMapSection(root.Find("map"));
   c.robot = ReadRobotSection(root.Find("robot"));
   c.search = ReadSearchSection(root.Find("search"));
@@ -160,6 +161,7 @@ ConfigSchema PipelineConfigSchema() {
   ConfigSchema schema;
   schema.Add({"(top level)", "name", "string", "", "", "",
               "name of the configuration, reported with every run (required)"});
+  ReadPlanSection(nullptr, &schema);
   ReadMapSection(nullptr, &schema);
   ReadRobotSection(nullptr, &schema);
   const ConfigLocation nowhere{"<schema>", 0, 0};

@@ -16,7 +16,8 @@
 //   qp:          {type: admm, eps_abs: 1.0e-6, eps_rel: 1.0e-6}
 //
 // Every stage section (search, simplify, corridor, timealloc, formulation, qp) is required
-// and so is its `type`; map, robot, verification and metrics may be omitted (defaults).
+// and so is its `type`; plan, map, robot, timeopt, verification and metrics may be omitted
+// (defaults; plan: {time_limit: 10} s per plan).
 // The per-section keys are read in bench/pipeline/stage_options.h; docs/configs.md is
 // generated from PipelineConfigMarkdown().
 #pragma once
@@ -33,6 +34,7 @@ namespace trajlab {
 struct PipelineConfig {
   std::string name;    // `name` (required): identifies the variant in reports
   std::string source;  // file of the root of the config ("<text>" etc. for in-memory ones)
+  PlanLimitsConfig plan;
   MapStageConfig map;
   RobotConfig robot;
   SearchStageConfig search;

@@ -65,6 +65,18 @@ std::vector<std::string> TimeOptTypes() { return TimeOptimizerRegistry().Names()
 
 // ---------------------------------------------------------------- section readers
 
+PlanLimitsConfig ReadPlanSection(const ConfigValue* section, ConfigSchema* schema) {
+  ConfigReader r(section, "plan", schema);
+  PlanLimitsConfig config;
+  config.time_limit_s =
+      r.Number("time_limit", config.time_limit_s, NumberRange::NonNegative(), "s",
+               "wall-time limit of one plan (search to verification; 0 or .inf = none): a plan "
+               "still running ends with status time_limit at the stage it was in, a time "
+               "optimiser with a verified answer returns it (docs/reliability.md)");
+  r.Finish();
+  return config;
+}
+
 MapStageConfig ReadMapSection(const ConfigValue* section, ConfigSchema* schema) {
   ConfigReader r(section, "map", schema);
   MapStageConfig config;

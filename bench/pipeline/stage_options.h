@@ -7,10 +7,11 @@
 // registered type (docs/configs.md is generated from it), so the docs follow the registries.
 //
 // Sections: search, simplify, corridor, timealloc, formulation, qp (registry stages: shared
-// keys under `section`, a type's own keys under `section[type]`), robot, map, verification,
-// metrics.
+// keys under `section`, a type's own keys under `section[type]`), plan, robot, map,
+// verification, metrics.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,15 @@
 #include "timealloc/time_allocator.h"
 
 namespace trajlab {
+
+// `plan`: limits of one Plan() call (issue 19; docs/reliability.md, "Time limit").
+struct PlanLimitsConfig {
+  // s, ≥ 0; 0 or .inf = no limit. A plan still running after this ends with status
+  // time_limit at the stage it was in (a time optimiser keeps a verified answer it has).
+  double time_limit_s = 10.0;
+
+  bool has_time_limit() const { return time_limit_s > 0.0 && std::isfinite(time_limit_s); }
+};
 
 // `map`: how the map is resolved before planning.
 struct MapStageConfig {
@@ -107,6 +117,7 @@ struct MetricsConfig {
 // Section readers. Each reads every key of its section (and of the chosen type), validates
 // the resulting Options and calls Finish(); errors are ConfigError with file:line. A null
 // `section` means the section is absent (defaults; a required `type` is then an error).
+PlanLimitsConfig ReadPlanSection(const ConfigValue* section, ConfigSchema* schema = nullptr);
 MapStageConfig ReadMapSection(const ConfigValue* section, ConfigSchema* schema = nullptr);
 RobotConfig ReadRobotSection(const ConfigValue* section, ConfigSchema* schema = nullptr);
 SearchStageConfig ReadSearchSection(const ConfigValue* section, ConfigSchema* schema = nullptr);

@@ -97,7 +97,9 @@ class PythonPathSearch final : public PathSearch {
   std::string name() const override { return name_; }
 
  protected:
-  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override {
+  // A Python search is not interrupted: Search() checks the deadline before it starts.
+  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                        const Deadline& /*deadline*/) const override {
     SearchResult result;
     py::gil_scoped_acquire gil;
     try {

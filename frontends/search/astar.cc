@@ -5,9 +5,11 @@ namespace trajlab {
 namespace {
 
 // Returns the number of expansions; the goal is reached when nodes[goal] is closed.
+// *timed_out: the deadline passed first.
 template <bool kEight, bool kHeuristic>
 std::size_t BestFirst(const SearchGrid& grid, std::int32_t start, std::int32_t goal,
-                      NodeTable<std::uint64_t>& nodes, OpenList<GridEntry, std::uint64_t>& open) {
+                      const Deadline& deadline, NodeTable<std::uint64_t>& nodes,
+                      OpenList<GridEntry, std::uint64_t>& open, bool* timed_out) {
   const std::uint8_t* free = grid.free_data();
   const std::array<std::int32_t, 8>& offset = grid.offsets();
   const int stride = grid.stride();
@@ -25,7 +27,12 @@ std::size_t BestFirst(const SearchGrid& grid, std::int32_t start, std::int32_t g
   open.Push(GridEntry(start, 0, heuristic(grid.PaddedX(start), grid.PaddedY(start))));
 
   std::size_t expansions = 0;
+  *timed_out = false;
   while (!open.empty()) {
+    if (PathSearch::DeadlineCheckDue(deadline, expansions)) {
+      *timed_out = true;
+      break;
+    }
     const std::int32_t id = open.Pop();
     if (id == goal) break;
     ++expansions;
@@ -74,7 +81,8 @@ std::size_t BestFirst(const SearchGrid& grid, std::int32_t start, std::int32_t g
 }  // namespace
 
 void RunGridBestFirst(const GridMap& map, Cell start, Cell goal, bool eight_connected,
-                      bool use_heuristic, GridSearchScratch* scratch, SearchResult* result) {
+                      bool use_heuristic, const Deadline& deadline, GridSearchScratch* scratch,
+                      SearchResult* result) {
   SearchGrid& grid = scratch->grid;
   grid.Prepare(map);
   const std::int32_t from = grid.Id(start);
@@ -82,7 +90,12 @@ void RunGridBestFirst(const GridMap& map, Cell start, Cell goal, bool eight_conn
   auto run = eight_connected
                  ? (use_heuristic ? &BestFirst<true, true> : &BestFirst<true, false>)
                  : (use_heuristic ? &BestFirst<false, true> : &BestFirst<false, false>);
-  result->expansions = run(grid, from, to, scratch->nodes, scratch->open);
+  bool timed_out = false;
+  result->expansions = run(grid, from, to, deadline, scratch->nodes, scratch->open, &timed_out);
+  if (timed_out) {
+    *result = TimeLimitResult(deadline, result->expansions);
+    return;
+  }
   if (!scratch->nodes.Seen(to) || scratch->nodes[to].heap_pos != kClosed) {
     result->status = Status::kInfeasible;
     result->message = "no path: the goal " + DescribeCell(map, goal) +
@@ -97,10 +110,11 @@ void RunGridBestFirst(const GridMap& map, Cell start, Cell goal, bool eight_conn
   result->status = Status::kSuccess;
 }
 
-SearchResult AStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal) const {
+SearchResult AStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal,
+                                   const Deadline& deadline) const {
   SearchResult result;
   RunGridBestFirst(map, start, goal, options().connectivity == 8, /*use_heuristic=*/true,
-                   &scratch_, &result);
+                   deadline, &scratch_, &result);
   return result;
 }
 

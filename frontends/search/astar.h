@@ -25,9 +25,11 @@ struct GridSearchScratch {
 };
 
 // Runs best-first search from start to goal (both free, distinct) over the grid moves.
-// Fills result->status (kSuccess or kInfeasible), message, dense cells and expansions.
+// Fills result->status (kSuccess, kInfeasible or, when `deadline` passes, kTimeLimit),
+// message, dense cells and expansions.
 void RunGridBestFirst(const GridMap& map, Cell start, Cell goal, bool eight_connected,
-                      bool use_heuristic, GridSearchScratch* scratch, SearchResult* result);
+                      bool use_heuristic, const Deadline& deadline, GridSearchScratch* scratch,
+                      SearchResult* result);
 
 class AStarSearch : public PathSearch {
  public:
@@ -35,7 +37,8 @@ class AStarSearch : public PathSearch {
   std::string name() const override { return "astar"; }
 
  protected:
-  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override;
+  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                        const Deadline& deadline) const override;
 
  private:
   mutable GridSearchScratch scratch_;

@@ -2,10 +2,11 @@
 
 namespace trajlab {
 
-SearchResult DijkstraSearch::DoSearch(const GridMap& map, Cell start, Cell goal) const {
+SearchResult DijkstraSearch::DoSearch(const GridMap& map, Cell start, Cell goal,
+                                      const Deadline& deadline) const {
   SearchResult result;
   RunGridBestFirst(map, start, goal, options().connectivity == 8, /*use_heuristic=*/false,
-                   &scratch_, &result);
+                   deadline, &scratch_, &result);
   return result;
 }
 

@@ -15,7 +15,8 @@ class DijkstraSearch : public PathSearch {
   std::string name() const override { return "dijkstra"; }
 
  protected:
-  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override;
+  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                        const Deadline& deadline) const override;
 
  private:
   mutable GridSearchScratch scratch_;

@@ -84,9 +84,9 @@ inline Arrival DecodeArrival(std::int32_t aux) {
 // JPS's with the diagonal nodes contracted away and lengths stay optimal. Only the start
 // and straight-arrived jump points are expanded.
 std::size_t JumpSearch(const SearchGrid& grid, const JumpStops& stops, std::int32_t start,
-                       std::int32_t goal, NodeTable<std::uint64_t>& nodes,
-                       OpenList<GridEntry, std::uint64_t>& open,
-                       std::vector<std::int32_t>& ready) {
+                       std::int32_t goal, const Deadline& deadline,
+                       NodeTable<std::uint64_t>& nodes, OpenList<GridEntry, std::uint64_t>& open,
+                       std::vector<std::int32_t>& ready, bool* timed_out) {
   const Jumper jumper(grid, stops, goal);
   const std::uint8_t* free = grid.free_data();
   const std::array<std::int32_t, 8>& offset = grid.offsets();
@@ -162,7 +162,13 @@ std::size_t JumpSearch(const SearchGrid& grid, const JumpStops& stops, std::int3
   };
 
   std::size_t expansions = 0;
+  *timed_out = false;
   while (!ready.empty() || !open.empty()) {
+    // Every expansion: one may scan whole rows and columns (jump_stops.h).
+    if (deadline.Expired()) {
+      *timed_out = true;
+      break;
+    }
     std::int32_t id;
     if (!ready.empty()) {
       id = ready.back();
@@ -202,11 +208,12 @@ std::size_t JumpSearch(const SearchGrid& grid, const JumpStops& stops, std::int3
 
 }  // namespace
 
-SearchResult JumpPointSearch::DoSearch(const GridMap& map, Cell start, Cell goal) const {
+SearchResult JumpPointSearch::DoSearch(const GridMap& map, Cell start, Cell goal,
+                                       const Deadline& deadline) const {
   SearchResult result;
   if (options().connectivity != 8) {
     RunGridBestFirst(map, start, goal, /*eight_connected=*/false, /*use_heuristic=*/true,
-                     &scratch_, &result);
+                     deadline, &scratch_, &result);
     return result;
   }
   SearchGrid& grid = scratch_.grid;
@@ -214,8 +221,10 @@ SearchResult JumpPointSearch::DoSearch(const GridMap& map, Cell start, Cell goal
   stops_.Prepare(grid);
   const std::int32_t from = grid.Id(start);
   const std::int32_t to = grid.Id(goal);
-  result.expansions =
-      JumpSearch(grid, stops_, from, to, scratch_.nodes, scratch_.open, ready_);
+  bool timed_out = false;
+  result.expansions = JumpSearch(grid, stops_, from, to, deadline, scratch_.nodes,
+                                 scratch_.open, ready_, &timed_out);
+  if (timed_out) return TimeLimitResult(deadline, result.expansions);
   if (!scratch_.nodes.Seen(to) || scratch_.nodes[to].heap_pos != kClosed) {
     result.status = Status::kInfeasible;
     result.message = "no path: the goal " + DescribeCell(map, goal) +

@@ -39,7 +39,8 @@ class JumpPointSearch : public PathSearch {
   std::string name() const override { return "jps"; }
 
  protected:
-  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override;
+  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                        const Deadline& deadline) const override;
 
  private:
   mutable GridSearchScratch scratch_;

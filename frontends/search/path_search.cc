@@ -51,7 +51,19 @@ std::string EndpointProblem(const GridMap& map, const Cell& cell, const char* wh
 
 }  // namespace
 
-SearchResult PathSearch::Search(const GridMap& map, Cell start, Cell goal) const {
+SearchResult TimeLimitResult(const Deadline& deadline, std::size_t expansions) {
+  SearchResult result;
+  result.status = Status::kTimeLimit;
+  char text[160];
+  std::snprintf(text, sizeof(text), "time limit of %.6g s reached after %zu expansions",
+                deadline.limit_s(), expansions);
+  result.message = text;
+  result.expansions = expansions;
+  return result;
+}
+
+SearchResult PathSearch::Search(const GridMap& map, Cell start, Cell goal,
+                                const Deadline& deadline) const {
   const Stopwatch stopwatch;
   SearchResult result;
   std::string why;
@@ -70,8 +82,10 @@ SearchResult PathSearch::Search(const GridMap& map, Cell start, Cell goal) const
   } else if (start == goal) {
     result.status = Status::kSuccess;
     result.cells = {start};
+  } else if (deadline.Expired()) {
+    result = TimeLimitResult(deadline, 0);
   } else {
-    result = DoSearch(map, start, goal);
+    result = DoSearch(map, start, goal, deadline);
   }
   if (result.status == Status::kSuccess) {
     result.waypoints = CellCentres(map, result.cells);

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "core/cell.h"
+#include "core/deadline.h"
 #include "core/grid_map.h"
 #include "core/status.h"
 
@@ -56,13 +57,28 @@ class PathSearch {
 
   // The one entry point: validates start and goal (in the map and free, else kInvalidInput
   // naming which one and where), times the call, runs DoSearch, then fills the waypoints
-  // and the length from the cells. No path: kInfeasible with a message.
-  SearchResult Search(const GridMap& map, Cell start, Cell goal) const;
+  // and the length from the cells. No path: kInfeasible with a message. `deadline` (the
+  // pipeline's plan.time_limit; default none): kTimeLimit, without a path, when it has passed
+  // before the search or while it runs (the built-in searches check it before the first
+  // expansion and at least every kDeadlineCheckInterval expansions; jps, whose expansions
+  // scan whole runs, before every one).
+  SearchResult Search(const GridMap& map, Cell start, Cell goal,
+                      const Deadline& deadline = Deadline()) const;
+
+  static constexpr std::size_t kDeadlineCheckInterval = 1024;
 
  protected:
-  // Called with valid options, a non-empty map, start != goal, both free. Fills status,
-  // message, cells and expansions; Search() fills the rest.
-  virtual SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const = 0;
+  // Called with valid options, a non-empty map, start != goal, both free, and a deadline
+  // that had not passed. Fills status, message, cells and expansions; Search() fills the
+  // rest. A long search checks `deadline` (DeadlineCheckDue) and ends with
+  // TimeLimitResult when it has passed.
+  virtual SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                                const Deadline& deadline) const = 0;
+
+  // True every kDeadlineCheckInterval expansions (starting at 0) when the deadline passed.
+  static bool DeadlineCheckDue(const Deadline& deadline, std::size_t expansions) {
+    return expansions % kDeadlineCheckInterval == 0 && deadline.Expired();
+  }
 
  private:
   SearchOptions options_;
@@ -74,6 +90,9 @@ double PolylineLengthCells(const std::vector<Cell>& cells);
 
 // Centres of `cells` in world metres.
 std::vector<Eigen::Vector2d> CellCentres(const GridMap& map, const std::vector<Cell>& cells);
+
+// The result of a search stopped by `deadline` after `expansions` (kTimeLimit, no path).
+SearchResult TimeLimitResult(const Deadline& deadline, std::size_t expansions);
 
 // "cell (3, 4) at (3.50, 4.50) m": for messages.
 std::string DescribeCell(const GridMap& map, const Cell& cell);

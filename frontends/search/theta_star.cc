@@ -6,7 +6,8 @@
 
 namespace trajlab {
 
-SearchResult ThetaStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal) const {
+SearchResult ThetaStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal,
+                                       const Deadline& deadline) const {
   grid_.Prepare(map);
   const SearchGrid& grid = grid_;
   const bool eight = options().connectivity == 8;
@@ -35,6 +36,9 @@ SearchResult ThetaStarSearch::DoSearch(const GridMap& map, Cell start, Cell goal
 
   SearchResult result;
   while (!open_.empty()) {
+    if (DeadlineCheckDue(deadline, result.expansions)) {
+      return TimeLimitResult(deadline, result.expansions);
+    }
     const std::int32_t id = open_.Pop();
     if (id == to) break;
     ++result.expansions;

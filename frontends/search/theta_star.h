@@ -24,7 +24,8 @@ class ThetaStarSearch : public PathSearch {
   std::string name() const override { return "theta_star"; }
 
  protected:
-  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override;
+  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                        const Deadline& deadline) const override;
 
  private:
   struct Entry {  // open-list entry: f = g + h, ties to the smaller h

@@ -75,6 +75,9 @@ struct FormulationResult {
   double build_time_s = 0.0;        // building and recovering (all tries)
   double solve_time_s = 0.0;        // the backend's solves (all tries)
   double total_time_s = 0.0;        // the whole Optimize() call
+  // A time optimiser's deadline (settings.deadline) ended its search early: status success
+  // keeps its best accepted answer so far (valid, only slower), kTimeLimit means it had none.
+  bool time_limited = false;
 
   // A QP was built and the backend answered (else the failure came before the solve).
   bool solved() const { return !qp.solution.backend.empty(); }

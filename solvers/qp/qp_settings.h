@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "core/deadline.h"
+
 namespace trajlab {
 
 class ConfigReader;
@@ -20,6 +22,10 @@ struct QpSettings {
   bool warm_start = false;   // use x0 / y0 when given
   Eigen::VectorXd x0;        // optional primal warm start (size n)
   Eigen::VectorXd y0;        // optional dual warm start (size m)
+  // An end point set by the caller, not a config key (the pipeline's plan.time_limit):
+  // QpSolver::Solve gives the backend min(time_limit, the time remaining) as its limit and
+  // answers kTimeLimit without solving once it has passed. Default: none.
+  Deadline deadline;
 
   // Returns false and says why when a value is out of range.
   bool IsValid(std::string* why) const;

@@ -154,8 +154,25 @@ QpSolution QpSolver::Solve(const QpProblem& problem, const QpSettings& settings)
     upper_copy.P = UpperTriangle(problem.P);
   }
   const QpProblem& normalized = already_upper ? problem : upper_copy;
+  // The caller's deadline becomes (a tighter) time_limit of this solve.
+  QpSettings limited;
+  const bool deadline_binds =
+      settings.deadline.has_limit() &&
+      (settings.time_limit <= 0.0 || settings.deadline.Remaining() < settings.time_limit);
+  if (deadline_binds) {
+    const double remaining = settings.deadline.Remaining();
+    if (remaining <= 0.0) {
+      std::ostringstream os;
+      os << name() << ": the deadline of " << settings.deadline.limit_s()
+         << " s had passed before the solve";
+      return finish(Status::kTimeLimit, os.str());
+    }
+    limited = settings;
+    limited.time_limit = remaining;
+  }
+  const QpSettings& effective = deadline_binds ? limited : settings;
   try {
-    solution = DoSolve(normalized, settings);
+    solution = DoSolve(normalized, effective);
   } catch (const std::exception& e) {
     solution = QpSolution{};
     solution.backend = name();

@@ -92,7 +92,10 @@ class QpSolver {
   virtual std::string name() const = 0;
   virtual QpCapabilities capabilities() const = 0;
 
-  // Validates, checks capabilities, times, calls DoSolve, recomputes residuals.
+  // Validates, checks capabilities, times, calls DoSolve, recomputes residuals. With a
+  // settings.deadline: kTimeLimit without calling DoSolve once it has passed, else DoSolve
+  // sees time_limit = min(time_limit, the time remaining) (a direct backend that ignores
+  // time limits, kkt, is bounded only by the first check).
   QpSolution Solve(const QpProblem& problem, const QpSettings& settings) const;
 
  protected:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <sstream>
 
 #include "core/stopwatch.h"
 
@@ -27,6 +28,29 @@ FormulationResult TimeOptimizer::Solve(const TimeOptimizationProblem& problem,
   ledger->build_time_s += r.build_time_s;
   ledger->solve_time_s += r.solve_time_s;
   return r;
+}
+
+bool TimeOptimizer::OutOfTime(const TimeOptimizationProblem& problem) {
+  return problem.settings.deadline.Expired();
+}
+
+FormulationResult TimeOptimizer::TimeLimited(const TimeOptimizationProblem& problem,
+                                             FormulationResult result, bool accepted,
+                                             const std::string& optimizer,
+                                             const SolveLedger& ledger) {
+  std::ostringstream os;
+  os << optimizer << ": the time limit of " << problem.settings.deadline.limit_s()
+     << " s ran out after " << ledger.solves << (ledger.solves == 1 ? " solve" : " solves");
+  if (accepted) {
+    os << "; kept the best verified answer so far";
+  } else {
+    os << " without a verified answer";
+    if (!result.message.empty()) os << " (last solve: " << result.message << ")";
+    result.status = Status::kTimeLimit;
+  }
+  result.message = os.str();
+  result.time_limited = true;
+  return result;
 }
 
 FormulationResult TimeOptimizer::Optimize(const TimeOptimizationProblem& problem) const {

@@ -4,6 +4,12 @@
 // returns the best feasible answer it found; every answer it accepts is a solved, feasible QP,
 // so a budget that runs out returns a valid (only slower) trajectory.
 //
+// Time limit: problem.settings.deadline (the pipeline's plan.time_limit) is checked before
+// every solve after the first, and each solve gets the time remaining as its QP time limit
+// (QpSolver::Solve). When it has passed, the optimiser stops: with an accepted answer it
+// returns that answer with status success and time_limited set (the message says after how
+// many solves); without one, status kTimeLimit and time_limited set.
+//
 // Types (config `timeopt: {type: ...}`, docs/time_optimization.md):
 //   single       one solve at the allocated durations (a formulation's own retries, such as
 //                bezier_corridor's time_scaling_retry, still apply): the default;
@@ -30,7 +36,7 @@ struct TimeOptimizationProblem {
   const TrajectoryFormulation* formulation = nullptr;
   const FormulationInput* input = nullptr;
   const QpSolver* solver = nullptr;
-  QpSettings settings;
+  QpSettings settings;            // its deadline bounds the whole Optimize() call
   std::vector<double> allocated;  // the allocator's durations, s (one per segment)
   // Whether a solved answer may be kept (e.g. the pipeline's exact verification of the
   // hodograph and corridor hulls, stricter than the QP's absolute residual tolerance on rows
@@ -65,6 +71,14 @@ class TimeOptimizer {
   // One solve at `durations`.
   static FormulationResult Solve(const TimeOptimizationProblem& problem,
                                  const std::vector<double>& durations, SolveLedger* ledger);
+  // Whether problem.settings.deadline has passed (false without one).
+  static bool OutOfTime(const TimeOptimizationProblem& problem);
+  // The answer when the deadline stopped `optimizer`: `result` (its best accepted answer when
+  // `accepted`, else its last solve) marked time_limited; without an accepted answer the
+  // status becomes kTimeLimit. The message says how many solves ran.
+  static FormulationResult TimeLimited(const TimeOptimizationProblem& problem,
+                                       FormulationResult result, bool accepted,
+                                       const std::string& optimizer, const SolveLedger& ledger);
 };
 
 // `durations` times s.

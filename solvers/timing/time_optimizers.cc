@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace trajlab {
 namespace {
@@ -17,7 +18,11 @@ bool Fail(std::string* why, const char* text) {
 
 FormulationResult SingleSolve::DoOptimize(const TimeOptimizationProblem& problem,
                                           SolveLedger* ledger) const {
-  return Solve(problem, problem.allocated, ledger);
+  FormulationResult r = Solve(problem, problem.allocated, ledger);
+  if (r.status == Status::kTimeLimit && OutOfTime(problem)) {
+    return TimeLimited(problem, std::move(r), /*accepted=*/false, name(), *ledger);
+  }
+  return r;
 }
 
 // ---------------------------------------------------------------- scale_retry
@@ -44,8 +49,12 @@ FormulationResult ScaleRetry::DoOptimize(const TimeOptimizationProblem& problem,
   for (int tries = 0; !Accepted(problem, r) && r.status != Status::kInvalidInput &&
                       tries < options_.max_tries;
        ++tries) {
+    if (OutOfTime(problem)) break;
     s *= options_.factor;
     r = Solve(problem, Scaled(problem.allocated, s), ledger);
+  }
+  if (!Accepted(problem, r) && r.status != Status::kInvalidInput && OutOfTime(problem)) {
+    return TimeLimited(problem, std::move(r), /*accepted=*/false, name(), *ledger);
   }
   return r;
 }
@@ -97,6 +106,7 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
     // Down from 1 until infeasible (or the floor, which is then the answer).
     for (double s = 1.0 / o.growth;; s /= o.growth) {
       if (s < o.min_factor) return best;  // feasible all the way down
+      if (OutOfTime(problem)) return TimeLimited(problem, std::move(best), true, name(), *ledger);
       FormulationResult r = solve_at(s);
       if (!Accepted(problem, r)) {
         infeasible = s;
@@ -109,6 +119,7 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
     FormulationResult last = std::move(best);
     bool found = false;
     for (double s = o.growth; s <= o.max_factor * (1.0 + 1e-12); s *= o.growth) {
+      if (OutOfTime(problem)) break;
       FormulationResult r = solve_at(s);
       if (Accepted(problem, r)) {
         feasible = s;
@@ -119,6 +130,9 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
       infeasible = s;
       last = std::move(r);
     }
+    if (!found && OutOfTime(problem)) {
+      return TimeLimited(problem, std::move(last), /*accepted=*/false, name(), *ledger);
+    }
     if (!found) {
       last.message = "min_scale: infeasible up to factor " + std::to_string(o.max_factor) +
                      (last.message.empty() ? "" : ": " + last.message);
@@ -127,6 +141,7 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
   }
   // Bisection in log s keeps [infeasible, feasible] a bracket of the feasibility threshold.
   while (feasible > infeasible * (1.0 + o.tolerance)) {
+    if (OutOfTime(problem)) return TimeLimited(problem, std::move(best), true, name(), *ledger);
     const double mid = std::sqrt(feasible * infeasible);
     FormulationResult r = solve_at(mid);
     if (Accepted(problem, r)) {
@@ -174,7 +189,12 @@ FormulationResult MinTime::DoOptimize(const TimeOptimizationProblem& problem,
   ledger->solves += best.qp.tries + 1;
   ledger->build_time_s += best.build_time_s;
   ledger->solve_time_s += best.solve_time_s;
-  if (!Accepted(problem, best)) return best;
+  if (!Accepted(problem, best)) return best;  // (time_limited when the deadline stopped it)
+  if (best.time_limited) {  // min_scale's search was cut short: nothing left for min_time
+    best.qp.tries = 0;
+    best.message = "min_time: " + best.message;
+    return best;
+  }
   auto objective = [&](const FormulationResult& r) {
     return std::accumulate(r.durations.begin(), r.durations.end(), 0.0) + o.time_weight * r.cost;
   };
@@ -191,6 +211,9 @@ FormulationResult MinTime::DoOptimize(const TimeOptimizationProblem& problem,
         for (const double change : {-step, +step}) {
           if (change > 0.0 && o.time_weight == 0.0) continue;  // longer never lowers ΣT
           if (ledger->solves >= o.max_solves) return best;
+          if (OutOfTime(problem)) {
+            return TimeLimited(problem, std::move(best), /*accepted=*/true, name(), *ledger);
+          }
           std::vector<double> durations = best.durations;
           durations[j] *= 1.0 + change;
           FormulationResult r = Solve(problem, durations, ledger);

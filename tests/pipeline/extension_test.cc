@@ -29,7 +29,8 @@ class StraightLineSearch final : public PathSearch {
   std::string name() const override { return "straight_line"; }
 
  protected:
-  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal) const override {
+  SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
+                        const Deadline& /*deadline*/) const override {
     SearchResult result;
     const double length = std::hypot(goal.x - start.x, goal.y - start.y) * map.resolution();
     const bool free = SupercoverIsFree(start.x, start.y, goal.x, goal.y,
