@@ -9,7 +9,7 @@ function(trajlab_add_test name)
 endfunction()
 
 trajlab_add_test(core_test core/status_test.cc core/grid_map_test.cc core/config_test.cc
-  core/turn_metrics_test.cc)
+  core/turn_metrics_test.cc core/deadline_test.cc)
 target_link_libraries(core_test PRIVATE trajlab_core)
 
 trajlab_add_test(cli_test bench/arg_parsing_test.cc)

@@ -67,6 +67,12 @@ class PathSearch {
 
   static constexpr std::size_t kDeadlineCheckInterval = 1024;
 
+  // True every kDeadlineCheckInterval expansions (starting at 0) when the deadline passed
+  // (public: the searches' free helper loops call it too).
+  static bool DeadlineCheckDue(const Deadline& deadline, std::size_t expansions) {
+    return expansions % kDeadlineCheckInterval == 0 && deadline.Expired();
+  }
+
  protected:
   // Called with valid options, a non-empty map, start != goal, both free, and a deadline
   // that had not passed. Fills status, message, cells and expansions; Search() fills the
@@ -75,10 +81,6 @@ class PathSearch {
   virtual SearchResult DoSearch(const GridMap& map, Cell start, Cell goal,
                                 const Deadline& deadline) const = 0;
 
-  // True every kDeadlineCheckInterval expansions (starting at 0) when the deadline passed.
-  static bool DeadlineCheckDue(const Deadline& deadline, std::size_t expansions) {
-    return expansions % kDeadlineCheckInterval == 0 && deadline.Expired();
-  }
 
  private:
   SearchOptions options_;

@@ -2,6 +2,7 @@
 // and BFS written here over the same move set, a geometric segment/square intersection
 // test for line of sight, and the published optimal lengths of the MovingAI scenarios.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -15,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/deadline.h"
 #include "core/map_io/movingai_map.h"
 #include "frontends/search/line_of_sight.h"
 #include "frontends/search/path_search.h"
@@ -541,6 +543,57 @@ TEST(PathSearchContract, StartEqualsGoalAndOptions) {
     EXPECT_FALSE(search->SetOptions(bad, &why));
     EXPECT_NE(why.find("4 or 8, got 6"), std::string::npos) << why;
     EXPECT_EQ(search->options().connectivity, 8);
+  }
+}
+
+// A serpentine: walls at x = 20, 40, ... with a one-cell gap alternately at the top and the
+// bottom, so that every search expands most of the map before it reaches the far corner.
+GridMap Serpentine(int size) {
+  GridMap map(size, size, 0.05, Eigen::Vector2d::Zero());
+  int wall = 0;
+  for (int x = 20; x < size - 1; x += 20, ++wall) {
+    const int gap = wall % 2 == 0 ? size - 1 : 0;
+    for (int y = 0; y < size; ++y) {
+      if (y != gap) map.Set(Cell{x, y}, Occupancy::kOccupied);
+    }
+  }
+  return map;
+}
+
+// A clock that moves 1 ms at every reading: a deadline of 4.5 ms has passed at the fifth
+// reading after it was made, however fast the machine is.
+Deadline::Clock::time_point g_ticking{};
+Deadline::Clock::time_point TickingNow() {
+  g_ticking += std::chrono::milliseconds(1);
+  return g_ticking;
+}
+
+TEST(PathSearchContract, ADeadlineEndsEverySearchWithTimeLimitAndNoPath) {
+  const GridMap map = Serpentine(200);
+  const Cell start{0, 0}, goal{199, 199};
+  for (const std::string& name : kAllSearches) {
+    auto search = MakeSearch(name);
+    const SearchResult full = search->Search(map, start, goal);
+    ASSERT_EQ(full.status, Status::kSuccess) << name << ": " << full.message;
+    ASSERT_GT(full.expansions, 4u) << name;
+
+    const SearchResult cut = search->Search(map, start, goal, Deadline::After(4.5e-3, &TickingNow));
+    EXPECT_EQ(cut.status, Status::kTimeLimit) << name << ": " << cut.message;
+    EXPECT_TRUE(cut.cells.empty()) << name;
+    EXPECT_LT(cut.expansions, full.expansions) << name;
+    // At most one reading per check interval (jps: per expansion) before the fifth.
+    EXPECT_LE(cut.expansions, 4 * PathSearch::kDeadlineCheckInterval) << name;
+    EXPECT_NE(cut.message.find("time limit of 0.0045 s reached after"), std::string::npos)
+        << name << ": " << cut.message;
+
+    // Expired before it starts: no expansion at all.
+    const SearchResult none = search->Search(map, start, goal, Deadline::After(0.0));
+    EXPECT_EQ(none.status, Status::kTimeLimit) << name;
+    EXPECT_EQ(none.expansions, 0u) << name;
+    // A deadline far away changes nothing.
+    const SearchResult later = search->Search(map, start, goal, Deadline::After(3600.0));
+    EXPECT_EQ(later.status, Status::kSuccess) << name;
+    EXPECT_EQ(later.cells, full.cells) << name;
   }
 }
 

@@ -1,10 +1,12 @@
 // Time optimisers (solvers/timing/) against independent truth: a brute-force scan of the
 // global factor, single-segment perturbations of the answer, and the closed-form duration of a
 // one-box rest-to-rest move whose control points are all fixed by the boundary rows.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -184,6 +186,56 @@ TEST_F(TimeOptimizerTest, ScaleRetryMultipliesUntilFeasibleAndReportsItsSolves) 
   const FormulationResult once = ScaleRetry(o).Optimize(p);
   EXPECT_EQ(once.qp.tries, 0);
   EXPECT_EQ(once.status == Status::kSuccess, Feasible(p, p.allocated));
+}
+
+// A clock that stands still until the first answer is accepted, then jumps an hour: the
+// deadline (1 s) passes exactly after the first verified answer, however fast the solves are.
+bool g_jumped = false;
+Deadline::Clock::time_point JumpingNow() {
+  return Deadline::Clock::time_point{} + (g_jumped ? std::chrono::hours(2) : std::chrono::hours(1));
+}
+
+TEST_F(TimeOptimizerTest, ADeadlineAfterTheFirstVerifiedAnswerReturnsThatAnswer) {
+  for (Case& c : Corridors()) {
+    TimeOptimizationProblem p = Problem(c);
+    const FormulationResult unlimited_scale = MinScale().Optimize(p);
+    const FormulationResult unlimited_time = MinTime().Optimize(p);
+    ASSERT_EQ(unlimited_time.status, Status::kSuccess) << unlimited_time.message;
+    ASSERT_FALSE(unlimited_time.time_limited);
+    for (const char* which : {"min_scale", "min_time"}) {
+      g_jumped = false;
+      p.settings.deadline = Deadline::After(1.0, &JumpingNow);
+      p.accept = [](const FormulationResult&) {
+        g_jumped = true;
+        return true;
+      };
+      const bool scale = std::string(which) == "min_scale";
+      const FormulationResult r = scale ? MinScale().Optimize(p) : MinTime().Optimize(p);
+      ASSERT_EQ(r.status, Status::kSuccess) << which << ": " << r.message;
+      EXPECT_TRUE(r.time_limited) << which;
+      EXPECT_NE(r.message.find("ran out after"), std::string::npos) << which << ": " << r.message;
+      EXPECT_NE(r.message.find("kept the best verified answer"), std::string::npos) << r.message;
+      // A valid answer, only slower: feasible, never faster than the unlimited search's.
+      EXPECT_TRUE(Feasible(Problem(c), r.durations)) << which;
+      const double unlimited = Sum((scale ? unlimited_scale : unlimited_time).durations);
+      EXPECT_GE(Sum(r.durations), unlimited * (1.0 - 1e-12)) << which;
+      // It stopped: fewer solves than the unlimited search.
+      EXPECT_LT(r.qp.tries, (scale ? unlimited_scale : unlimited_time).qp.tries) << which;
+    }
+  }
+}
+
+TEST_F(TimeOptimizerTest, AnExpiredDeadlineEndsWithTimeLimitAndNoAnswer) {
+  Case c = Corridors()[0];
+  TimeOptimizationProblem p = Problem(c);
+  p.settings.deadline = Deadline::After(0.0);
+  const FormulationResult single = SingleSolve().Optimize(p);
+  EXPECT_EQ(single.status, Status::kTimeLimit) << single.message;
+  EXPECT_TRUE(single.time_limited);
+  const FormulationResult scale = MinScale().Optimize(p);
+  EXPECT_EQ(scale.status, Status::kTimeLimit) << scale.message;
+  EXPECT_TRUE(scale.time_limited);
+  EXPECT_NE(scale.message.find("without a verified answer"), std::string::npos) << scale.message;
 }
 
 }  // namespace
