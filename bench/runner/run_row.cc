@@ -79,7 +79,8 @@ PlanResult UnplannedResult(const PipelineConfig& config, const Eigen::Vector2d& 
 bool IsTimingKey(const std::string& key) {
   // time_limited: whether plan.time_limit cut a stage short depends on the wall clock.
   return key == "total_time_s" || key == "qp.solve_time_s" || key == "map.prepare_time_s" ||
-         key == "meta.date" || key == "time_limited" || (key.rfind("stages.", 0) == 0 && EndsWith(key, ".time_s"));
+         key == "meta.date" || key == "time_limited" ||
+         (key.rfind("stages.", 0) == 0 && EndsWith(key, ".time_s"));
 }
 
 bool IsPlacementKey(const std::string& key) {

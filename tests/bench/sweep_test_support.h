@@ -76,13 +76,15 @@ inline std::map<std::string, json> Rows(const std::string& dir) {
   return rows;
 }
 
-// The fields that measure wall-clock time or the date, by the test's own list.
+// The fields that measure wall-clock time or the date (or depend on it, like whether
+// plan.time_limit cut a stage short), by the test's own list.
 inline bool TestTimingKey(const std::string& key) {
   auto ends = [&](const std::string& s) {
     return key.size() >= s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0;
   };
   return key == "total_time_s" || key == "qp.solve_time_s" || key == "map.prepare_time_s" ||
-         key == "meta.date" || (key.rfind("stages.", 0) == 0 && ends(".time_s"));
+         key == "meta.date" || key == "time_limited" ||
+         (key.rfind("stages.", 0) == 0 && ends(".time_s"));
 }
 
 // Where a run ran (rank, host), by the test's own list.

@@ -29,7 +29,7 @@ TEST(Deadline, DefaultHasNoLimit) {
 }
 
 TEST(Deadline, NanAndHugeLimitsMeanNoLimit) {
-  for (double limit : {NAN, INFINITY, 2.0 * Deadline::kMaxLimitSeconds}) {
+  for (double limit : {double(NAN), double(INFINITY), 2.0 * Deadline::kMaxLimitSeconds}) {
     const Deadline d = Deadline::After(limit, &FakeNow);
     EXPECT_FALSE(d.has_limit()) << limit;
     EXPECT_FALSE(d.Expired()) << limit;

@@ -154,7 +154,7 @@ TEST(PipelineConfig, UnknownKeyNamesFileLineAndAllowedKeys) {
             "limit_tolerance, "
             "max_samples, min_clearance, sample_spacing, sampled");
   EXPECT_EQ(ErrorOfEdited("name: test\n", "name: test\nserch: {type: astar}\n"),
-            "cfg.yaml:2:8: unknown section 'serch'; allowed: name, map, robot, search, simplify, "
+            "cfg.yaml:2:8: unknown section 'serch'; allowed: name, plan, map, robot, search, simplify, "
             "corridor, timealloc, formulation, qp, timeopt, verification, metrics");
   // Nested maps are checked too.
   EXPECT_EQ(ErrorOfEdited("  type: bezier_corridor\n",

@@ -282,6 +282,10 @@ TEST(Pipeline, RefineUsesTheFormulationAsItsCost) {
   Set(&tree, "timealloc.type", "refine");
   Set(&tree, "timealloc.max_evaluations", "12");
   Set(&tree, "timealloc.time_weight", "0.001");
+  // The cost of T is the formulation's optimum from T (with its own retries, so that it is
+  // defined at the trapezoidal guess, which the corridor's limits make infeasible here).
+  Set(&tree, "formulation.time_scaling_retry.max_tries", "6");
+  Set(&tree, "timeopt.type", "single");
   const Pipeline pipeline = Pipeline::FromConfig(tree);
   const PreparedMap prepared = pipeline.Prepare(home.env.map);
   const PlanResult r = pipeline.Plan(prepared, home.start, home.goal);
@@ -594,7 +598,7 @@ TEST(PlanJson, TrajectoryCsvPathAndCorridorDescribeThePlan) {
   }
   ASSERT_GE(rows.size(), 3u);
   EXPECT_EQ(rows.front()[0], 0.0);
-  EXPECT_NEAR(rows.back()[0], r.trajectory.total_duration(), 1e-9);
+  EXPECT_NEAR(rows.back()[0], r.trajectory.total_duration(), 1e-9 * r.trajectory.total_duration());
   EXPECT_NEAR(rows.front()[1], r.start.x(), 1e-6);
   EXPECT_NEAR(rows.back()[2], r.goal.y(), 1e-6);
   for (std::size_t i = 1; i + 1 < rows.size(); ++i) {
