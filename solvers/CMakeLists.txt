@@ -66,6 +66,7 @@ target_link_libraries(trajlab_formulations PUBLIC trajlab_qp trajlab_core Eigen3
 target_sources(trajlab_formulations PRIVATE
   formulation/constraint_row.cc
   formulation/limit_polygon.cc
+  formulation/corridor_pieces.cc
   formulation/bezier_corridor.cc
   formulation/corridor_trajectory_optimizer.cc
 )
@@ -75,6 +76,7 @@ target_sources(trajlab_formulations PRIVATE
 add_library(trajlab_timing STATIC
   timing/time_optimizer.cc
   timing/time_optimizers.cc
+  timing/limit_slack.cc
   timing/time_optimizer_registry.cc
 )
 target_link_libraries(trajlab_timing PUBLIC trajlab_formulations trajlab_qp trajlab_core)

@@ -39,4 +39,6 @@ variants:
   - config: ../ablations/timeopt_scale_retry_uniform.yaml
   - config: ../ablations/timeopt_min_time.yaml
   - config: ../ablations/timeopt_min_time_uniform.yaml
+  - config: ../ablations/pieces.yaml
   - config: ../ablations/limits_euclidean.yaml
+  - config: ../fast.yaml

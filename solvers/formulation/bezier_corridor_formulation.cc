@@ -21,9 +21,13 @@ FormulationTraits BezierCorridorTrajectoryFormulation::traits() const {
   return t;
 }
 
+CorridorPieces BezierCorridorTrajectoryFormulation::Pieces(const FormulationInput& input) const {
+  return SplitCorridor(*input.corridor, input.start, input.goal, options_.max_piece_length);
+}
+
 Eigen::Matrix2Xd BezierCorridorTrajectoryFormulation::SegmentPoints(
     const FormulationInput& input) const {
-  return input.corridor->Waypoints(input.start, input.goal);
+  return Pieces(input).points;
 }
 
 bool BezierCorridorTrajectoryFormulation::SupportsLimits(const KinematicLimits& limits,
@@ -44,8 +48,8 @@ Status BezierCorridorTrajectoryFormulation::BuildQp(const FormulationInput& inpu
     return Status::kInvalidInput;
   }
   const BezierCorridorInput qp_input =
-      MakeBezierCorridorInput(*input.corridor, input.start, input.goal, durations, input.limits,
-                              options_.formulation);
+      MakeBezierCorridorInput(Pieces(input).corridor, input.start, input.goal, durations,
+                              input.limits, options_.formulation);
   BezierCorridorFormulation formulation;
   return formulation.Build(qp_input, problem, message);
 }
@@ -53,7 +57,7 @@ Status BezierCorridorTrajectoryFormulation::BuildQp(const FormulationInput& inpu
 void BezierCorridorTrajectoryFormulation::PrepareVerification(
     const FormulationInput& input, TrajectoryVerificationInput* verification,
     VerificationTolerances* tolerances) const {
-  for (const Eigen::AlignedBox2d& box : input.corridor->boxes) {
+  for (const Eigen::AlignedBox2d& box : Pieces(input).corridor.boxes) {
     verification->boxes.push_back(AxisAlignedBox{box.min(), box.max()});
   }
   const BezierCorridorOptions& f = options_.formulation;
@@ -70,8 +74,8 @@ FormulationResult BezierCorridorTrajectoryFormulation::DoOptimize(
     const FormulationInput& input, const std::vector<double>& durations,
     const QpSolver& solver, const QpSettings& settings) const {
   const CorridorTrajectoryResult o = CorridorTrajectoryOptimizer(solver, settings, options_)
-                                         .Optimize(*input.corridor, input.start, input.goal,
-                                                   durations, input.limits);
+                                         .Optimize(Pieces(input).corridor, input.start,
+                                                   input.goal, durations, input.limits);
   FormulationResult r;
   r.status = o.status;
   r.message = o.message;
@@ -118,6 +122,10 @@ CorridorTrajectoryOptimizerOptions ReadBezierCorridorOptions(ConfigReader& r) {
   config.tightest_count =
       r.Integer("tightest_count", config.tightest_count, 0, 1000,
                 "how many tight constraints an infeasible result names");
+  config.max_piece_length = r.Number(
+      "max_piece_length", config.max_piece_length, NumberRange::NonNegative(), "m",
+      "split each box's segment into pieces of at most this length in the same box (0 = one "
+      "segment per box, the paper; docs/time_optimization.md, \"Pieces\")");
   ConfigReader retry = r.Section(
       "time_scaling_retry",
       "after an infeasible QP, lengthen the durations (all, or the implicated segments') by `factor` and solve again");

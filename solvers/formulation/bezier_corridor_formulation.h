@@ -2,12 +2,13 @@
 // interface: Bernstein control points kept in the corridor's boxes and within the limits'
 // hodograph bounds, continuity up to jerk, solved by CorridorTrajectoryOptimizer (build →
 // solve → recover, with its time_scaling_retry). Its segments join the corridor's junction
-// centres (one segment per box), and verification judges the boxes (exactly, on the control
-// points) and the limits it enforces (per axis, or on the norm with robot.limits: euclidean:
+// centres (one segment per box, or max_piece_length pieces per box: corridor_pieces.h), and
+// verification judges the boxes (exactly, on the control points) and the limits it enforces (per axis, or on the norm with robot.limits: euclidean:
 // the hodograph control points' norms, an upper bound of the curve's).
 #pragma once
 
 #include "core/config/config_reader.h"
+#include "solvers/formulation/corridor_pieces.h"
 #include "solvers/formulation/corridor_trajectory_optimizer.h"
 #include "solvers/formulation/trajectory_formulation.h"
 
@@ -40,6 +41,9 @@ class BezierCorridorTrajectoryFormulation : public TrajectoryFormulation {
                                const QpSettings& settings) const override;
 
  private:
+  // The corridor the QP sees: the input's, with box j repeated per piece.
+  CorridorPieces Pieces(const FormulationInput& input) const;
+
   CorridorTrajectoryOptimizerOptions options_;
 };
 

@@ -33,6 +33,10 @@ bool CorridorTrajectoryOptimizerOptions::IsValid(std::string* why) const {
     if (why) *why = "tightest_count must be >= 0";
     return false;
   }
+  if (!(max_piece_length >= 0.0)) {  // also NaN
+    if (why) *why = "max_piece_length must be >= 0";
+    return false;
+  }
   return true;
 }
 

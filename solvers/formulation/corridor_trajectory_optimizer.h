@@ -51,6 +51,10 @@ struct CorridorTrajectoryOptimizerOptions {
   // boundary, eqs. 9–10; solvers/qp/equality_projection.h), so that an iterative backend's
   // row residual does not become a jump at a joint. No effect with eliminate_equalities.
   bool project_equalities = true;
+  // m; > 0: the BezierCorridorTrajectoryFormulation splits box j's segment into
+  // ⌈length / this⌉ pieces in the same box (solvers/formulation/corridor_pieces.h); 0 = one
+  // segment per box, as in the paper.
+  double max_piece_length = 0.0;
 
   bool IsValid(std::string* why) const;
 };

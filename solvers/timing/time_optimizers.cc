@@ -1,8 +1,12 @@
 #include "solvers/timing/time_optimizers.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numeric>
 #include <utility>
+
+#include "solvers/timing/limit_slack.h"
 
 namespace trajlab {
 namespace {
@@ -164,6 +168,10 @@ bool MinTimeOptions::IsValid(std::string* why) const {
     return Fail(why, "min_step must lie in (0, initial_step]");
   }
   if (max_solves < 1) return Fail(why, "max_solves must be >= 1");
+  if (retime_rounds < 0) return Fail(why, "retime_rounds must be >= 0");
+  if (!(max_retime_shrink > 0.0 && max_retime_shrink < 1.0)) {
+    return Fail(why, "max_retime_shrink must lie in (0, 1)");
+  }
   return true;
 }
 
@@ -178,6 +186,11 @@ MinTimeOptions ReadMinTimeOptions(ConfigReader& r) {
                         "finest relative change; the answer is locally optimal to it");
   o.max_solves = r.Integer("max_solves", o.max_solves, 1, 100000000,
                            "QP solves allowed (the best feasible answer is kept)");
+  o.retime_rounds = r.Integer("retime_rounds", o.retime_rounds, 0, 1000000,
+                              "rounds of slack retiming (all segments by their limit slack) "
+                              "before the coordinate descent (0 = none)");
+  o.max_retime_shrink = r.Number("max_retime_shrink", o.max_retime_shrink, {0.0, 1.0, true, true},
+                                 "", "largest relative shortening of a segment in one round");
   r.RequireValid(o);
   return o;
 }
@@ -203,6 +216,34 @@ FormulationResult MinTime::DoOptimize(const TimeOptimizationProblem& problem,
   best.qp.tries = 0;
   double f_best = objective(best);
   const std::size_t segments = best.durations.size();
+  // 1. Slack retiming (needs the Bernstein form: formulations that optimise control points).
+  for (int round = 0; round < o.retime_rounds && !best.control_points.empty(); ++round) {
+    std::vector<double> ratio = RetimingRatios(best.control_points, problem.input->limits);
+    bool any = false;
+    for (double& s : ratio) {
+      s = std::clamp(s, 1.0 - o.max_retime_shrink, 1.0);
+      any = any || s < 1.0 - o.min_step;
+    }
+    if (!any) break;  // no segment has slack worth a solve
+    bool kept = false;
+    for (const double lambda : {1.0, 0.5, 0.25}) {
+      if (ledger->solves >= o.max_solves) return best;
+      if (OutOfTime(problem)) {
+        return TimeLimited(problem, std::move(best), /*accepted=*/true, name(), *ledger);
+      }
+      std::vector<double> durations = best.durations;
+      for (std::size_t j = 0; j < segments; ++j) durations[j] *= std::pow(ratio[j], lambda);
+      FormulationResult r = Solve(problem, durations, ledger);
+      if (Accepted(problem, r) && objective(r) < f_best) {
+        f_best = objective(r);
+        best = std::move(r);
+        kept = true;
+        break;
+      }
+    }
+    if (!kept) break;
+  }
+  // 2. Coordinate descent.
   for (double step = o.initial_step;; step = std::max(step / 2.0, o.min_step)) {
     bool kept = true;
     while (kept) {  // sweep at this step until nothing is kept

@@ -74,16 +74,26 @@ struct MinTimeOptions {
   double min_step = 0.01;      // in (0, initial_step]: the last (and finest) relative change;
                                // at the end no single duration changed by this lowers F
   int max_solves = 5000;       // ≥ 1: budget; when spent the best feasible answer is returned
+  // Rounds of slack retiming before the coordinate descent (0 = none): every segment's
+  // duration times its retiming ratio (solvers/timing/limit_slack.h), one solve per try.
+  int retime_rounds = 20;
+  double max_retime_shrink = 0.5;  // in (0, 1): a round shortens a segment by at most this
 
   bool IsValid(std::string* why) const;
 };
 MinTimeOptions ReadMinTimeOptions(ConfigReader& reader);
 
-// `min_time`: from min_scale's durations, multiplicative coordinate descent on F: for each
-// segment try T_j·(1 − step) (and T_j·(1 + step) when ρ > 0), keep it when the solve is
-// feasible and F drops; halve the step when a sweep over all segments kept nothing, down to
-// min_step. Every kept point is a feasible solve, so the answer is never slower than min_scale's
-// and, at the end, locally optimal to min_step in every single duration.
+// `min_time`: from min_scale's durations,
+//  1. slack retiming: all segments at once, T_j·σ_j^λ with σ_j the segment's retiming ratio
+//     (how much shorter its current shape may be within the limits, limit_slack.h) and
+//     λ = 1, ½, ¼ until a solve is feasible and lowers F; repeated while it does, up to
+//     retime_rounds — a min_scale answer is bound by its tightest segment, so most segments
+//     have slack that one joint move takes;
+//  2. multiplicative coordinate descent on F: for each segment try T_j·(1 − step) (and
+//     T_j·(1 + step) when ρ > 0), keep it when the solve is feasible and F drops; halve the
+//     step when a sweep over all segments kept nothing, down to min_step.
+// Every kept point is a feasible solve, so the answer is never slower than min_scale's and,
+// at the end, locally optimal to min_step in every single duration.
 class MinTime final : public TimeOptimizer {
  public:
   explicit MinTime(const MinTimeOptions& options = {}) : options_(options) {}
