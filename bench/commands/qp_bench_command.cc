@@ -203,8 +203,8 @@ int RunQpBenchCommand(const QpBenchArgs& args, std::ostream& out, std::ostream& 
         "QP feasible, v_max = a_max = 0.25).\n\n"
      << "Settings: eps_abs = eps_rel = " << args.eps << ", time limit " << args.time_limit
      << " s, max_iter 100000, every backend with its default options, solved serially. "
-        "**Success** = status `success`, i.e. trajlab's own residuals r_p, r_d within the "
-        "tolerance (docs/qp.md). **Time**: shifted geometric mean of the wall time of "
+        "**Success** = status `success`, i.e. trajlab's own residuals r_p, r_d and duality gap "
+        "within the tolerance (docs/qp.md). **Time**: shifted geometric mean of the wall time of "
         "`QpSolver::Solve` (validation, setup, solve, residuals), shift "
      << kShiftMs << " ms, unit ms, a failure charged the time limit; relative = divided by "
         "the best backend's. An `unsupported` problem is a failure too (as in qpbenchmark), "

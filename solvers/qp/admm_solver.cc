@@ -60,6 +60,7 @@ class AdmmRun {
   struct Residuals {
     // Unscaled (the problem's units): termination.
     double primal = 0.0, primal_scale = 0.0, dual = 0.0, dual_scale = 0.0;
+    double gap = 0.0, gap_scale = 0.0;
     // Scaled problem: the adaptive-ρ ratio.
     double primal_s = 0.0, primal_scale_s = 0.0, dual_s = 0.0, dual_scale_s = 0.0;
   };
@@ -343,11 +344,24 @@ void AdmmRun::ComputeIterateResiduals(Residuals* r) {
     r->dual = std::max(r->dual, unscale * stationarity);
     r->dual_scale = std::max(r->dual_scale, unscale * scale);
   }
+  // Duality gap xᵀPx + qᵀx + uᵀy⁺ + lᵀy⁻ (trajlab's, qp_solver.h): every term is c times its
+  // unscaled value, and the support term equals zᵀy since yᵢ ≠ 0 only where zᵢ sits on the
+  // bound of yᵢ's sign (Iterate), which also keeps 0·∞ out.
+  const double xPx = x_.dot(px_) * cost_unscale;
+  const double qx = q_.dot(x_) * cost_unscale;
+  const double support = z_.dot(y_) * cost_unscale;
+  r->gap = std::abs(xPx + qx + support);
+  r->gap_scale = std::max({std::abs(xPx), std::abs(qx), std::abs(support)});
 }
 
+// OSQP 1.0's test: r_p, r_d and the duality gap. Without the gap, eps 1e-4 stopped on the
+// qp-bench corridor QPs at objectives several percent above the optimum (issue 15).
 bool AdmmRun::Converged(const Residuals& r) const {
-  return r.primal <= settings_.eps_abs + settings_.eps_rel * r.primal_scale &&
-         r.dual <= settings_.eps_abs + settings_.eps_rel * r.dual_scale;
+  const double eps_abs = settings_.eps_abs;
+  const double eps_rel = settings_.eps_rel;
+  return r.primal <= eps_abs + eps_rel * r.primal_scale &&
+         r.dual <= eps_abs + eps_rel * r.dual_scale &&
+         r.gap <= eps_abs + eps_rel * r.gap_scale;
 }
 
 // Primal infeasibility (paper §3.4, eq. 13): δy = yᵏ − yᵏ⁻¹ certifies infeasibility when
@@ -461,7 +475,7 @@ QpSolution AdmmRun::Run() {
       if (verbose) {
         std::clog << "admm: iter " << std::setw(6) << iter << "  r_p " << std::setw(11)
                   << residuals.primal << "  r_d " << std::setw(11) << residuals.dual
-                  << "  rho " << rho_ << "\n";
+                  << "  gap " << std::setw(11) << residuals.gap << "  rho " << rho_ << "\n";
       }
       if (Converged(residuals)) {
         QpSolution solution = Finish(Status::kSuccess, "");
@@ -514,13 +528,14 @@ QpSolution AdmmRun::Run() {
     if (settings_.time_limit > 0.0 && watch_.Seconds() > settings_.time_limit) {
       std::ostringstream os;
       os << "admm: time limit of " << settings_.time_limit << " s reached after " << iter
-         << " iterations (r_p = " << residuals.primal << ", r_d = " << residuals.dual << ")";
+         << " iterations (r_p = " << residuals.primal << ", r_d = " << residuals.dual
+       << ", gap = " << residuals.gap << ")";
       return Finish(Status::kTimeLimit, os.str());
     }
   }
   std::ostringstream os;
   os << "admm: iteration limit of " << settings_.max_iter << " reached (r_p = "
-     << residuals.primal << ", r_d = " << residuals.dual << ")";
+     << residuals.primal << ", r_d = " << residuals.dual << ", gap = " << residuals.gap << ")";
   return Finish(Status::kIterationLimit, os.str());
 }
 

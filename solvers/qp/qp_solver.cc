@@ -20,6 +20,7 @@ struct Evaluation {
   QpResiduals residuals;
   double primal_scale = 0.0;  // max(‖Ax‖∞, ‖Π(Ax)‖∞), Π = projection onto [l, u]
   double dual_scale = 0.0;    // max(‖Px‖∞, ‖Aᵀy‖∞, ‖q‖∞)
+  double gap_scale = 0.0;     // max(|xᵀPx|, |qᵀx|, |uᵀy⁺ + lᵀy⁻|)
 };
 
 Evaluation Evaluate(const QpProblem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
@@ -27,7 +28,7 @@ Evaluation Evaluate(const QpProblem& p, const Eigen::VectorXd& x, const Eigen::V
   QpResiduals& r = e.residuals;
   if (x.size() != p.num_variables()) {
     r.primal = r.dual = r.gap = r.objective = INFINITY;
-    e.primal_scale = e.dual_scale = INFINITY;
+    e.primal_scale = e.dual_scale = e.gap_scale = INFINITY;
     return e;
   }
   const Eigen::VectorXd Px = p.MultiplyP(x);
@@ -55,7 +56,10 @@ Evaluation Evaluate(const QpProblem& p, const Eigen::VectorXd& x, const Eigen::V
       if (y[i] > 0.0) support += std::isinf(p.u[i]) ? INFINITY : p.u[i] * y[i];
       if (y[i] < 0.0) support += std::isinf(p.l[i]) ? INFINITY : p.l[i] * y[i];
     }
-    r.gap = std::abs(x.dot(Px) + p.q.dot(x) + support);
+    const double xPx = x.dot(Px);
+    const double qx = p.q.dot(x);
+    r.gap = std::abs(xPx + qx + support);
+    e.gap_scale = std::max({std::abs(xPx), std::abs(qx), std::abs(support)});
   } else {
     r.gap = INFINITY;
   }
@@ -64,11 +68,25 @@ Evaluation Evaluate(const QpProblem& p, const Eigen::VectorXd& x, const Eigen::V
 }
 
 // OSQP's scaled criteria: r_p ≤ eps_abs + eps_rel·max(‖Ax‖, ‖z‖) with z = Π(Ax), and
-// r_d ≤ eps_abs + eps_rel·max(‖Px‖, ‖Aᵀy‖, ‖q‖).
+// r_d ≤ eps_abs + eps_rel·max(‖Px‖, ‖Aᵀy‖, ‖q‖). With duals also the gap, as in OSQP 1.0 and
+// qpbenchmark: small r_p and r_d alone still allow an objective far from the optimum when
+// the objective is small against ‖Px‖∞, ‖q‖∞ (issue 15).
+double PrimalTolerance(const Evaluation& e, const QpSettings& s) {
+  return s.eps_abs + s.eps_rel * e.primal_scale;
+}
+double DualTolerance(const Evaluation& e, const QpSettings& s) {
+  return s.eps_abs + s.eps_rel * e.dual_scale;
+}
+// gap ≤ eps_abs + eps_rel·max(|xᵀPx|, |qᵀx|, |uᵀy⁺ + lᵀy⁻|): the terms whose cancellation
+// the gap measures, so the test is relative to the objective's own magnitude.
+double GapTolerance(const Evaluation& e, const QpSettings& s) {
+  return s.eps_abs + s.eps_rel * e.gap_scale;
+}
+
 bool WithinTolerance(const Evaluation& e, const QpSettings& s, bool check_dual) {
-  const bool primal_ok = e.residuals.primal <= s.eps_abs + s.eps_rel * e.primal_scale;
-  return primal_ok &&
-         (!check_dual || e.residuals.dual <= s.eps_abs + s.eps_rel * e.dual_scale);
+  const QpResiduals& r = e.residuals;
+  if (!(r.primal <= PrimalTolerance(e, s))) return false;
+  return !check_dual || (r.dual <= DualTolerance(e, s) && r.gap <= GapTolerance(e, s));
 }
 
 }  // namespace
@@ -183,12 +201,21 @@ QpSolution QpSolver::Solve(const QpProblem& problem, const QpSettings& settings)
     const Evaluation evaluation = Evaluate(normalized, solution.x, solution.y);
     solution.residuals = evaluation.residuals;
     solution.objective = solution.residuals.objective;
+    const bool check_dual = caps.duals || solution.y.size() > 0;
     if (solution.status == Status::kSuccess &&
-        !WithinTolerance(evaluation, settings,
-                         /*check_dual=*/caps.duals || solution.y.size() > 0)) {
+        !WithinTolerance(evaluation, settings, check_dual)) {
+      const QpResiduals& r = solution.residuals;
       std::ostringstream os;
-      os << name() << " reported success but trajlab's residuals are r_p = "
-         << solution.residuals.primal << ", r_d = " << solution.residuals.dual;
+      os << name() << " reported success but trajlab's ";
+      if (r.primal <= PrimalTolerance(evaluation, settings) &&
+          (!check_dual || r.dual <= DualTolerance(evaluation, settings))) {
+        os << "duality gap " << r.gap << " exceeds its tolerance "
+           << GapTolerance(evaluation, settings) << " (r_p = " << r.primal
+           << ", r_d = " << r.dual << ")";
+      } else {
+        os << "residuals are r_p = " << r.primal << ", r_d = " << r.dual;
+        if (check_dual) os << ", gap = " << r.gap;
+      }
       solution.status = Status::kApproximate;
       solution.message = os.str();
     }

@@ -1,7 +1,8 @@
 // The QP backend interface. Solve() is the one entry point: it validates the problem,
 // checks the backend's declared capabilities, times the call, runs DoSolve(), then
 // recomputes the residuals itself (never trusting the backend) and downgrades a
-// backend's "success" to kApproximate when those residuals exceed the tolerances.
+// backend's "success" to kApproximate when those residuals or the duality gap exceed the
+// tolerances (ResidualsWithinTolerance).
 #pragma once
 
 #include <memory>
@@ -29,8 +30,9 @@ QpResiduals ComputeResiduals(const QpProblem& problem, const Eigen::VectorXd& x,
                              const Eigen::VectorXd& y);
 
 // True when the residuals meet eps_abs + eps_rel·scale (OSQP-style scaled tolerances):
-// r_p ≤ eps_abs + eps_rel·max(‖Ax‖∞, ‖Π(Ax)‖∞) (Π = projection onto [l, u]) and
-// r_d ≤ eps_abs + eps_rel·max(‖Px‖∞, ‖Aᵀy‖∞, ‖q‖∞).
+// r_p ≤ eps_abs + eps_rel·max(‖Ax‖∞, ‖Π(Ax)‖∞) (Π = projection onto [l, u]),
+// r_d ≤ eps_abs + eps_rel·max(‖Px‖∞, ‖Aᵀy‖∞, ‖q‖∞) and
+// gap ≤ eps_abs + eps_rel·max(|xᵀPx|, |qᵀx|, |uᵀy⁺ + lᵀy⁻|) (qpbenchmark's success).
 // check_dual = false judges the primal residual only (for backends that return no duals).
 bool ResidualsWithinTolerance(const QpProblem& problem, const Eigen::VectorXd& x,
                               const Eigen::VectorXd& y, const QpSettings& settings,

@@ -12,6 +12,7 @@
 #include "bench/problems/qp_problem_set.h"
 #include "solvers/formulation/min_snap.h"
 #include "solvers/qp/admm_solver.h"
+#include "solvers/qp/ipm_solver.h"
 #include "solvers/qp/kkt_solver.h"
 #include "solvers/qp/qps_reader.h"
 #include "tests/qp/qp_test_support.h"
@@ -180,6 +181,39 @@ TEST(AdmmTest, MinSnapQpMatchesKktBackend) {
               1000 * eps * (1.0 + kkt.x.cwiseAbs().maxCoeff()))
         << "variable_scaling " << variable_scaling;
   }
+}
+
+// Termination on the duality gap (issue 15). On the qp-bench corridor QP of seed 2 the
+// objective f* ≈ 1.8e-3 is small against ‖Px‖∞ and ‖q‖∞, so r_p and r_d met eps = 1e-4 while
+// the objective was still 1.46e-4 (8 %) above ipm's optimum. With the gap in the test a success
+// must lie within what the gap's tolerance grants, eps_abs + eps_rel·|f*| (≈ 1.0e-4 here,
+// 5.6 % of f*), of the independent optimum (ipm at 1e-9); otherwise the answer must say
+// `approximate`.
+TEST(AdmmTest, LooseToleranceSuccessIsNearTheOptimum) {
+  std::vector<QpBenchProblem> problems;
+  std::string error;
+  ASSERT_TRUE(BuildQpBenchProblems("", &problems, &error)) << error;
+  const QpBenchProblem* corridor = nullptr;
+  for (const QpBenchProblem& p : problems) {
+    if (p.name == "bezier_corridor seed=2") corridor = &p;
+  }
+  ASSERT_NE(corridor, nullptr);
+  QpSettings tight;
+  tight.eps_abs = tight.eps_rel = 1e-9;
+  const QpSolution truth = IpmSolver().Solve(corridor->problem, tight);
+  ASSERT_EQ(truth.status, Status::kSuccess) << truth.message;
+  QpSettings loose;
+  loose.eps_abs = loose.eps_rel = 1e-4;
+  const QpSolution admm = AdmmSolver().Solve(corridor->problem, loose);
+  if (admm.status == Status::kApproximate) {
+    EXPECT_NE(admm.message.find("gap"), std::string::npos) << admm.message;
+    return;
+  }
+  ASSERT_EQ(admm.status, Status::kSuccess) << admm.message;
+  const double granted = loose.eps_abs + loose.eps_rel * std::abs(truth.objective);
+  EXPECT_LE(std::abs(admm.objective - truth.objective), granted)
+      << "admm " << admm.objective << " vs ipm " << truth.objective << " after "
+      << admm.iterations << " iterations";
 }
 
 // x1 + x2 ≥ 2 and x1 + x2 ≤ 1 cannot both hold.

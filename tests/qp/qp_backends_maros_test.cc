@@ -51,9 +51,20 @@ TEST_P(BackendsOnMarosMeszaros, ReachesPublishedOptimum) {
   settings.eps_abs = 1e-7;
   settings.eps_rel = 1e-7;
   const QpSolution s = solver->Solve(model.problem, settings);
-  ASSERT_EQ(s.status, Status::kSuccess) << s.message;
   const double tolerance =
       testing_util::MarosObjectiveTolerance(published, kRelativeObjective, kAbsoluteObjective);
+  // Known exception since success includes the duality gap (issue 15, docs/qp_backends.md):
+  // ceres' least-squares subproblems stop at |Δcost|/cost ≈ 1e-16, so on QAFIRO its
+  // multipliers never get the gap below ≈ 4e-6 (tolerance 1e-7 + 1e-7·3.18 ≈ 4.2e-7) and the
+  // outer loop ends at its limit; x is still at the optimum. Fails once ceres succeeds here.
+  if (backend_name == "ceres" && problem_name == "QAFIRO") {
+    EXPECT_NE(s.status, Status::kSuccess);
+    EXPECT_GT(s.residuals.gap, 1e-6);
+    EXPECT_NEAR(s.objective, published, tolerance);
+    EXPECT_LE(s.residuals.primal, kResidual);
+    return;
+  }
+  ASSERT_EQ(s.status, Status::kSuccess) << s.message;
   EXPECT_NEAR(s.objective, published, tolerance);
   EXPECT_LE(s.residuals.primal, kResidual);
   EXPECT_LE(s.residuals.dual, kResidual);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -154,6 +155,68 @@ TEST(QpValidationTest, ResidualsMatchHandComputation) {
   EXPECT_FALSE(ResidualsWithinTolerance(p, x, Eigen::VectorXd(), loose, /*check_dual=*/true));
   loose.eps_abs = 0.4;
   EXPECT_FALSE(ResidualsWithinTolerance(p, x, y, loose, /*check_dual=*/false));
+}
+
+// A backend that returns a fixed (x, y) and calls it a success: Solve()'s own judgement is
+// all that stands between it and the caller.
+class FixedAnswerSolver final : public QpSolver {
+ public:
+  FixedAnswerSolver(Eigen::VectorXd x, Eigen::VectorXd y) : x_(std::move(x)), y_(std::move(y)) {}
+  std::string name() const override { return "fixed_answer"; }
+  QpCapabilities capabilities() const override { return QpCapabilities{}; }
+
+ protected:
+  QpSolution DoSolve(const QpProblem&, const QpSettings&) const override {
+    QpSolution s;
+    s.status = Status::kSuccess;
+    s.x = x_;
+    s.y = y_;
+    return s;
+  }
+
+ private:
+  Eigen::VectorXd x_, y_;
+};
+
+// Good() has the optimum x* = (0.75, 0.25), y* = (0.25, −0.5) (row 0 at u = 1, f* = −0.4375).
+// x = (0.25, 0.25), y = (0.75, −1) is feasible and stationary (r_p = r_d = 0) but not
+// complementary: row 0 is slack with y₀ > 0, so gap = xᵀPx + qᵀx + uᵀy⁺ + lᵀy⁻
+// = 0.125 − 0.25 + 0.75 − 0.25 = 0.375 and f = −0.1875, far above f*.
+TEST(QpValidationTest, SuccessWithALargeDualityGapIsDowngraded) {
+  const QpProblem p = Good();
+  QpSettings settings;
+  settings.eps_abs = settings.eps_rel = 1e-6;
+  const Eigen::Vector2d x(0.25, 0.25), y(0.75, -1.0);
+  const QpSolution bad = FixedAnswerSolver(x, y).Solve(p, settings);
+  EXPECT_DOUBLE_EQ(bad.residuals.primal, 0.0);
+  EXPECT_DOUBLE_EQ(bad.residuals.dual, 0.0);
+  EXPECT_DOUBLE_EQ(bad.residuals.gap, 0.375);
+  EXPECT_DOUBLE_EQ(bad.objective, -0.1875);
+  EXPECT_EQ(bad.status, Status::kApproximate);
+  // Tolerance eps_abs + eps_rel·max(|xᵀPx|, |qᵀx|, |uᵀy⁺ + lᵀy⁻|) = 1e-6 + 1e-6·0.5.
+  EXPECT_NE(bad.message.find("fixed_answer reported success"), std::string::npos) << bad.message;
+  EXPECT_NE(bad.message.find("duality gap 0.375 exceeds its tolerance 1.5e-06"),
+            std::string::npos)
+      << bad.message;
+  EXPECT_FALSE(ResidualsWithinTolerance(p, x, y, settings));
+  // Primal-only judgement (no duals) does not see the gap.
+  EXPECT_TRUE(ResidualsWithinTolerance(p, x, y, settings, /*check_dual=*/false));
+
+  const Eigen::Vector2d x_star(0.75, 0.25), y_star(0.25, -0.5);
+  const QpSolution good = FixedAnswerSolver(x_star, y_star).Solve(p, settings);
+  EXPECT_EQ(good.status, Status::kSuccess) << good.message;
+  EXPECT_EQ(good.message, "");
+  EXPECT_NEAR(good.residuals.gap, 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(good.objective, -0.4375);
+
+  // The gap's scale is max(|xᵀPx|, |qᵀx|, |uᵀy⁺ + lᵀy⁻|) = max(0.125, 0.25, 0.5): a relative
+  // tolerance just above 0.375 / 0.5 accepts the point, one just below does not.
+  QpSettings relative;
+  relative.eps_abs = 0.0;
+  relative.eps_rel = 0.76;
+  EXPECT_EQ(FixedAnswerSolver(x, y).Solve(p, relative).status, Status::kSuccess);
+  relative.eps_rel = 0.74;
+  EXPECT_EQ(FixedAnswerSolver(x, y).Solve(p, relative).status, Status::kApproximate);
 }
 
 }  // namespace
