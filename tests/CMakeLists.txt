@@ -61,8 +61,8 @@ trajlab_add_test(search_test frontends/search_test.cc bench/search_command_test.
 target_link_libraries(search_test PRIVATE trajlab_frontends trajlab_commands)
 
 trajlab_add_test(bezier_corridor_test formulation/bezier_corridor_test.cc
-                 formulation/euclidean_limits_test.cc)
-target_link_libraries(bezier_corridor_test PRIVATE trajlab_formulations trajlab_qp_backends
+                 formulation/euclidean_limits_test.cc formulation/corridor_pieces_test.cc)
+target_link_libraries(bezier_corridor_test PRIVATE trajlab_formulations trajlab_timing trajlab_qp_backends
                       trajlab_corridor trajlab_frontends trajlab_timealloc trajlab_commands)
 
 # The config-driven pipeline, its JSON/CSV output and `trajlab plan` / `config-schema` (issue 7).

@@ -13,6 +13,7 @@
 
 #include "solvers/formulation/bezier_corridor_formulation.h"
 #include "solvers/qp/qp_registry.h"
+#include "solvers/timing/limit_slack.h"
 #include "solvers/timing/time_optimizers.h"
 #include "timealloc/time_allocator_registry.h"
 
@@ -236,6 +237,48 @@ TEST_F(TimeOptimizerTest, AnExpiredDeadlineEndsWithTimeLimitAndNoAnswer) {
   EXPECT_EQ(scale.status, Status::kTimeLimit) << scale.message;
   EXPECT_TRUE(scale.time_limited);
   EXPECT_NE(scale.message.find("without a verified answer"), std::string::npos) << scale.message;
+}
+
+// The retiming ratio of a one-segment rest-to-rest line (c0..c3 = start, c4..c7 = goal): its
+// velocity control points are 0 but 7L/T, its acceleration ones ±42L/T² (the closed form
+// above), so σ = max(7L/(T v_max), √(42L/(T² a_max))). Along a diagonal the per-axis ratio is
+// 1/√2 of the Euclidean one (the 16-gon has vertices on the diagonals).
+TEST(RetimingRatios, MatchTheClosedFormOfARestToRestLine) {
+  const double L = 2.0, T = 100.0, v = 0.25, a = 0.25;
+  for (const bool diagonal : {false, true}) {
+    const Eigen::Vector2d direction =
+        diagonal ? Eigen::Vector2d(1.0, 1.0).normalized() : Eigen::Vector2d(1.0, 0.0);
+    Eigen::MatrixXd points = Eigen::MatrixXd::Zero(2, 8);
+    for (int i = 4; i < 8; ++i) points.col(i) = L * direction;
+    const BezierTrajectory line({BezierSegment(points, T)});
+    KinematicLimits limits;
+    limits.v_max = v;
+    limits.a_max = a;
+    const double euclidean = std::max(7.0 * L / (T * v), std::sqrt(42.0 * L / (T * T * a)));
+    limits.norm = LimitNorm::kAxis;
+    const double axis_expected =
+        diagonal ? std::max(7.0 * L / (T * v) / std::sqrt(2.0),
+                            std::sqrt(42.0 * L / (T * T * a) / std::sqrt(2.0)))
+                 : euclidean;
+    EXPECT_NEAR(RetimingRatios(line, limits).at(0), axis_expected, 1e-12) << diagonal;
+    limits.norm = LimitNorm::kEuclidean;
+    limits.polygon_sides = 16;
+    EXPECT_NEAR(RetimingRatios(line, limits).at(0), euclidean, 1e-12) << diagonal;
+  }
+}
+
+TEST_F(TimeOptimizerTest, MinTimeWithinASolveBudgetReturnsAVerifiedAnswer) {
+  Case c = Corridors()[1];
+  const TimeOptimizationProblem p = Problem(c);
+  const FormulationResult unlimited = MinTime().Optimize(p);
+  MinTimeOptions o;
+  o.max_solves = 12;
+  const FormulationResult r = MinTime(o).Optimize(p);
+  ASSERT_EQ(r.status, Status::kSuccess) << r.message;
+  EXPECT_TRUE(Feasible(p, r.durations));
+  EXPECT_LE(r.qp.tries + 1, 12);
+  EXPECT_GE(Sum(r.durations), Sum(unlimited.durations) * (1.0 - 1e-12));
+  EXPECT_LE(Sum(r.durations), Sum(MinScale().Optimize(p).durations) * (1.0 + 1e-12));
 }
 
 }  // namespace
