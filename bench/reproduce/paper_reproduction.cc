@@ -382,9 +382,11 @@ std::vector<ClaimCheck> EvaluateClaims(const ReproductionConfig& config,
       c.measured = "trapezoidal " + Sci(m.snap_energy) + ", uniform " + Sci(um.snap_energy) +
                    " m²/s⁷" + retries;
       c.pass = verified && m.snap_energy <= um.snap_energy;
-      claims.push_back(DurationClaim(c, config.planner.timeopt.type, "", p, u));
+      // A copy: `c` refers into `claims`, which the push_backs below may reallocate.
+      const ClaimCheck snap = c;
+      claims.push_back(DurationClaim(snap, config.planner.timeopt.type, "", p, u));
       for (const TimingRun& timing : run.timing) {
-        claims.push_back(DurationClaim(c, timing.timeopt, "-" + timing.timeopt,
+        claims.push_back(DurationClaim(snap, timing.timeopt, "-" + timing.timeopt,
                                        timing.trapezoidal, timing.uniform));
       }
     }

@@ -316,7 +316,7 @@ def main():
     manifest = read_json(os.path.join(args.out, "manifest.json"))
     written = []
     for entry in manifest["environments"]:
-        if set(entry.get("runs", [])) != {"bezier", "uniform", "min_snap"}:
+        if not {"bezier", "uniform", "min_snap"} <= set(entry.get("runs", [])):
             print(f"plot: skipping {entry['name']}: not every run produced a trajectory",
                   file=sys.stderr)
             continue

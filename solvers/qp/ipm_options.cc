@@ -41,7 +41,8 @@ IpmOptions ReadIpmOptions(ConfigReader& r) {
       r.Number("dual_regularization", o.dual_regularization, NumberRange::Positive(), "",
                "δ_y: least (2,2) diagonal of the Newton system (equality rows)");
   o.refinement_steps = r.Integer("refinement_steps", o.refinement_steps, 0, 1000,
-                                 "iterative-refinement steps per solve");
+                                 "most iterative-refinement steps per Newton solve (each "
+                                 "stops once exact to rounding)");
   o.gap_factor = r.Number("gap_factor", o.gap_factor, NumberRange::Positive(), "",
                           "complementarity tolerance relative to the residual tolerance");
   o.infeasibility_growth =

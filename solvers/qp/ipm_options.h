@@ -13,7 +13,8 @@ struct IpmOptions {
   double step_fraction = 0.995;    // τ ∈ (0, 1): fraction of the way to the boundary of s, λ ≥ 0
   double primal_regularization = 1e-6;  // δ_x > 0 on the (1,1) block (P may be singular)
   double dual_regularization = 1e-9;    // δ_y > 0 on equality rows (A may be rank deficient)
-  int refinement_steps = 2;        // iterative-refinement steps per solve against δ = 0
+  int refinement_steps = 10;       // most iterative-refinement steps per solve against δ = 0
+                                   // (each solve stops once its residual is at rounding)
   double gap_factor = 1e-2;        // complementarity tolerance, relative to the residual one
   double eps_prim_inf = 1e-6;      // tolerance of the primal infeasibility certificate
   double eps_dual_inf = 1e-6;      // tolerance of the dual infeasibility certificate

@@ -16,6 +16,14 @@ bool Fail(std::string* why, const char* text) {
   return false;
 }
 
+// A failure that other durations cannot change: the input breaks a contract, or the backend
+// cannot take the problem (too many variables, not built). Searching over factors after it
+// only repeats it.
+bool DurationIndependent(Status status) {
+  return status == Status::kInvalidInput || status == Status::kUnsupported ||
+         status == Status::kNotAvailable;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- single
@@ -50,14 +58,14 @@ FormulationResult ScaleRetry::DoOptimize(const TimeOptimizationProblem& problem,
                                          SolveLedger* ledger) const {
   double s = 1.0;
   FormulationResult r = Solve(problem, problem.allocated, ledger);
-  for (int tries = 0; !Accepted(problem, r) && r.status != Status::kInvalidInput &&
+  for (int tries = 0; !Accepted(problem, r) && !DurationIndependent(r.status) &&
                       tries < options_.max_tries;
        ++tries) {
     if (OutOfTime(problem)) break;
     s *= options_.factor;
     r = Solve(problem, Scaled(problem.allocated, s), ledger);
   }
-  if (!Accepted(problem, r) && r.status != Status::kInvalidInput && OutOfTime(problem)) {
+  if (!Accepted(problem, r) && !DurationIndependent(r.status) && OutOfTime(problem)) {
     return TimeLimited(problem, std::move(r), /*accepted=*/false, name(), *ledger);
   }
   return r;
@@ -104,7 +112,7 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
   const MinScaleOptions& o = options_;
   auto solve_at = [&](double s) { return Solve(problem, Scaled(problem.allocated, s), ledger); };
   FormulationResult best = solve_at(1.0);
-  if (best.status == Status::kInvalidInput) return best;
+  if (DurationIndependent(best.status)) return best;
   double feasible = 1.0, infeasible = 1.0;
   if (Accepted(problem, best)) {
     // Down from 1 until infeasible (or the floor, which is then the answer).
@@ -133,6 +141,7 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
       }
       infeasible = s;
       last = std::move(r);
+      if (DurationIndependent(last.status)) return last;  // longer durations cannot help
     }
     if (!found && OutOfTime(problem)) {
       return TimeLimited(problem, std::move(last), /*accepted=*/false, name(), *ledger);

@@ -281,5 +281,38 @@ TEST_F(TimeOptimizerTest, MinTimeWithinASolveBudgetReturnsAVerifiedAnswer) {
   EXPECT_LE(Sum(r.durations), Sum(MinScale().Optimize(p).durations) * (1.0 + 1e-12));
 }
 
+// A backend that cannot take the problem at any durations (as nlopt beyond its variable
+// limit): the time optimisers stop after the first solve instead of scanning factors.
+class RefusingSolver final : public QpSolver {
+ public:
+  std::string name() const override { return "refusing"; }
+  QpCapabilities capabilities() const override { return QpCapabilities{}; }
+  mutable int calls = 0;
+
+ protected:
+  QpSolution DoSolve(const QpProblem&, const QpSettings&) const override {
+    ++calls;
+    QpSolution s;
+    s.status = Status::kUnsupported;
+    s.message = "refusing: too many variables";
+    return s;
+  }
+};
+
+TEST_F(TimeOptimizerTest, AFailureOtherDurationsCannotChangeEndsTheSearch) {
+  Case c = Corridors()[0];
+  TimeOptimizationProblem p = Problem(c);
+  RefusingSolver refusing;
+  p.solver = &refusing;
+  const FormulationResult scale = MinScale().Optimize(p);
+  EXPECT_EQ(scale.status, Status::kUnsupported) << scale.message;
+  EXPECT_EQ(refusing.calls, 1);
+  EXPECT_NE(scale.message.find("too many variables"), std::string::npos) << scale.message;
+  refusing.calls = 0;
+  const FormulationResult retry = ScaleRetry().Optimize(p);
+  EXPECT_EQ(retry.status, Status::kUnsupported);
+  EXPECT_EQ(refusing.calls, 1);
+}
+
 }  // namespace
 }  // namespace trajlab
