@@ -42,3 +42,4 @@ variants:
   - config: ../ablations/pieces.yaml
   - config: ../ablations/limits_euclidean.yaml
   - config: ../fast.yaml
+  - config: ../ablations/fast_axis.yaml

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <utility>
 
 #include "solvers/timing/limit_slack.h"
@@ -147,8 +148,10 @@ FormulationResult MinScale::DoOptimize(const TimeOptimizationProblem& problem,
       return TimeLimited(problem, std::move(last), /*accepted=*/false, name(), *ledger);
     }
     if (!found) {
-      last.message = "min_scale: infeasible up to factor " + std::to_string(o.max_factor) +
-                     (last.message.empty() ? "" : ": " + last.message);
+      std::ostringstream os;
+      os << "min_scale: no feasible, verified solve up to factor " << o.max_factor << " (the last: "
+         << ToString(last.status) << (last.message.empty() ? "" : ", " + last.message) << ")";
+      last.message = os.str();
       return last;
     }
   }
