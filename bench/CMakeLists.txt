@@ -187,6 +187,7 @@ endif()
 # map (issue 18, docs/cluster.md); run under mpirun.
 if(TRAJLAB_BUILD_BENCHMARKS AND TRAJLAB_WITH_MPI)
   add_executable(mpi_feed_benchmark mpi_feed_benchmark.cc)
+  target_compile_definitions(mpi_feed_benchmark PRIVATE TRAJLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(mpi_feed_benchmark PRIVATE trajlab_runner_mpi)
 endif()
 

@@ -105,7 +105,10 @@ void PrepareOrBroadcast(const Args& args, int rank, int ranks) {
     if (rank == 0) std::fprintf(stderr, "generator: %s\n", home.message.c_str());
     return;
   }
-  const Pipeline pipeline{PipelineConfig()};
+  // The paper's map preparation (unknown = occupied, radius 0.2 m): a default PipelineConfig
+  // names no stage types and cannot build a pipeline.
+  const Pipeline pipeline =
+      Pipeline::FromFile(std::string(TRAJLAB_SOURCE_DIR) + "/configs/paper.yaml");
   MPI_Barrier(MPI_COMM_WORLD);
   Stopwatch watch;
   const PreparedMap prepared = pipeline.Prepare(home.home.map);
