@@ -228,6 +228,25 @@ FormulationResult MinTime::DoOptimize(const TimeOptimizationProblem& problem,
   best.qp.tries = 0;
   double f_best = objective(best);
   const std::size_t segments = best.durations.size();
+  // One trial point of either phase: solved, and kept when accepted and F drops; the budget
+  // and the deadline are checked first.
+  enum class Trial { kKept, kRejected, kOutOfBudget, kOutOfTime };
+  auto try_point = [&](const std::vector<double>& durations) {
+    if (ledger->solves >= o.max_solves) return Trial::kOutOfBudget;
+    if (OutOfTime(problem)) return Trial::kOutOfTime;
+    FormulationResult r = Solve(problem, durations, ledger);
+    if (!Accepted(problem, r) || !(objective(r) < f_best)) return Trial::kRejected;
+    f_best = objective(r);
+    best = std::move(r);
+    return Trial::kKept;
+  };
+  // The answer when a trial could not run: the best so far (marked time-limited by a deadline).
+  auto stop = [&](Trial t) {
+    if (t == Trial::kOutOfTime) {
+      return TimeLimited(problem, std::move(best), /*accepted=*/true, name(), *ledger);
+    }
+    return std::move(best);
+  };
   // 1. Slack retiming (needs the Bernstein form: formulations that optimise control points).
   for (int round = 0; round < o.retime_rounds && !best.control_points.empty(); ++round) {
     std::vector<double> ratio = RetimingRatios(best.control_points, problem.input->limits);
@@ -239,16 +258,11 @@ FormulationResult MinTime::DoOptimize(const TimeOptimizationProblem& problem,
     if (!any) break;  // no segment has slack worth a solve
     bool kept = false;
     for (const double lambda : {1.0, 0.5, 0.25}) {
-      if (ledger->solves >= o.max_solves) return best;
-      if (OutOfTime(problem)) {
-        return TimeLimited(problem, std::move(best), /*accepted=*/true, name(), *ledger);
-      }
       std::vector<double> durations = best.durations;
       for (std::size_t j = 0; j < segments; ++j) durations[j] *= std::pow(ratio[j], lambda);
-      FormulationResult r = Solve(problem, durations, ledger);
-      if (Accepted(problem, r) && objective(r) < f_best) {
-        f_best = objective(r);
-        best = std::move(r);
+      const Trial t = try_point(durations);
+      if (t == Trial::kOutOfBudget || t == Trial::kOutOfTime) return stop(t);
+      if (t == Trial::kKept) {
         kept = true;
         break;
       }
@@ -263,16 +277,11 @@ FormulationResult MinTime::DoOptimize(const TimeOptimizationProblem& problem,
       for (std::size_t j = 0; j < segments; ++j) {
         for (const double change : {-step, +step}) {
           if (change > 0.0 && o.time_weight == 0.0) continue;  // longer never lowers ΣT
-          if (ledger->solves >= o.max_solves) return best;
-          if (OutOfTime(problem)) {
-            return TimeLimited(problem, std::move(best), /*accepted=*/true, name(), *ledger);
-          }
           std::vector<double> durations = best.durations;
           durations[j] *= 1.0 + change;
-          FormulationResult r = Solve(problem, durations, ledger);
-          if (Accepted(problem, r) && objective(r) < f_best) {
-            f_best = objective(r);
-            best = std::move(r);
+          const Trial t = try_point(durations);
+          if (t == Trial::kOutOfBudget || t == Trial::kOutOfTime) return stop(t);
+          if (t == Trial::kKept) {
             kept = true;
             break;
           }
