@@ -21,6 +21,7 @@ timeopt:
   min_factor: 0.01        # min_scale's start may be faster than the allocation
   initial_step: 0.16
   min_step: 0.04
-  # 30 solves: median 0.94x the trapezoidal reference at ~0.7 s per plan; the best verified
-  # answer so far is returned when the budget is spent (60 solves: 0.92x at twice the time).
+  # 30 solves: on the 17 paper_ablation queries a median 0.94x the trapezoidal reference
+  # (worst 1.14x) at ~0.73 s per plan; the best verified answer so far is returned when the
+  # budget is spent.
   max_solves: 30
