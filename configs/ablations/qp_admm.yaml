@@ -12,7 +12,7 @@ qp:
   type: admm
   eps_abs: 1.0e-6
   eps_rel: 1.0e-6
-  # At the default 10 000 two of the 17 paper_ablation queries stopped at the limit; with
-  # 50 000 all 17 are solved. Tighter eps (1e-8) made admm hit it on the complex home's
-  # across-home query.
+  # Since success also needs the duality gap (docs/qp.md), 4 of the 17 paper_ablation
+  # queries (complex home) reach even 50 000 iterations (docs/benchmarks.md); before the gap
+  # test all 17 were solved within it.
   max_iter: 50000
