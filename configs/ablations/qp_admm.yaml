@@ -13,6 +13,5 @@ qp:
   eps_abs: 1.0e-6
   eps_rel: 1.0e-6
   # Since success also needs the duality gap (docs/qp.md), 4 of the 17 paper_ablation
-  # queries (complex home) reach even 50 000 iterations (docs/benchmarks.md); before the gap
-  # test all 17 were solved within it.
+  # queries (complex home) reach even 50 000 iterations (docs/benchmarks.md).
   max_iter: 50000
