@@ -286,6 +286,7 @@ PlanResult Pipeline::Plan(const PreparedMap& prepared, const Eigen::Vector2d& st
   r.start = start;
   r.goal = goal;
   r.stages = NotRunStages(c);
+  r.timeopt = c.timeopt.type;
   StageLog log(&r);
   // The overall status is that of the first stage that ran and did not succeed.
   auto finish = [&]() -> PlanResult {

@@ -152,6 +152,9 @@ struct PlanResult {
   std::string failed_stage;  // "" on success
   std::vector<StageRecord> stages;  // one per StageNames(), in order
   const StageRecord& stage(const std::string& name) const;  // throws for an unknown name
+  // The configured time optimiser (timeopt.type): it runs inside the formulation stage, so
+  // the stage records do not name it.
+  std::string timeopt;
 
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();

@@ -77,6 +77,7 @@ nlohmann::json PlanResultToJson(const PlanResult& r) {
   j["message"] = r.message;
   j["failed_stage"] = r.failed_stage;
   j["time_limited"] = r.time_limited;
+  j["timeopt"] = {{"type", r.timeopt}};
   j["total_time_s"] = r.total_time_s;
   j["start"] = Point(r.start);
   j["goal"] = Point(r.goal);

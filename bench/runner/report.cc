@@ -162,6 +162,9 @@ std::vector<VariantSummary> SummariseRuns(const std::vector<json>& rows,
         for (const char* stage : {"search", "simplify", "corridor", "timealloc", "formulation", "qp"}) {
           s.types += (s.types.empty() ? "" : "/") + Text(Child(Child(*row, "stages"), stage), "type");
         }
+        // The time optimiser (rows before it was recorded have none).
+        const std::string timeopt = Text(Child(*row, "timeopt"), "type");
+        if (!timeopt.empty()) s.types += "/" + timeopt;
       }
       const bool success = status == "success";
       // Failures grouped by stage and status (messages carry numbers); one message quoted.

@@ -37,7 +37,7 @@ struct FigureSummary {
 
 struct VariantSummary {
   std::string variant;
-  std::string types;   // "astar/line_of_sight/box_inflation/trapezoidal/bezier_corridor/admm"
+  std::string types;   // "astar/line_of_sight/box_inflation/trapezoidal/bezier_corridor/ipm/min_scale"
   int runs = 0;
   int successes = 0;
   std::map<std::string, int> statuses;  // status name -> rows

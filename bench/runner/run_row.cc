@@ -73,6 +73,7 @@ PlanResult UnplannedResult(const PipelineConfig& config, const Eigen::Vector2d& 
   r.start = start;
   r.goal = goal;
   r.stages = NotRunStages(config);
+  r.timeopt = config.timeopt.type;
   return r;
 }
 

@@ -628,6 +628,8 @@ TEST(PlanJson, TrajectoryCsvPathAndCorridorDescribeThePlan) {
   EXPECT_EQ(j["verification"]["passed"], true);
   const nlohmann::json flat = FlattenJson(j);
   EXPECT_EQ(flat["stages.search.type"], "astar");
+  // The time optimiser runs inside the formulation stage; the row names it (paper: min_scale).
+  EXPECT_EQ(flat["timeopt.type"], "min_scale");
   EXPECT_EQ(flat["metrics.steep_turns"].get<int>(), r.metrics.steep_turns);
 }
 
