@@ -21,8 +21,19 @@ FormulationTraits BezierCorridorTrajectoryFormulation::traits() const {
   return t;
 }
 
+bool BezierCorridorTrajectoryFormulation::SplitsBoxes() const {
+  return options_.max_piece_length > 0.0 && std::isfinite(options_.max_piece_length);
+}
+
 CorridorPieces BezierCorridorTrajectoryFormulation::Pieces(const FormulationInput& input) const {
   return SplitCorridor(*input.corridor, input.start, input.goal, options_.max_piece_length);
+}
+
+const Corridor& BezierCorridorTrajectoryFormulation::QpCorridor(const FormulationInput& input,
+                                                                Corridor* storage) const {
+  if (!SplitsBoxes()) return *input.corridor;
+  *storage = Pieces(input).corridor;
+  return *storage;
 }
 
 Eigen::Matrix2Xd BezierCorridorTrajectoryFormulation::SegmentPoints(
@@ -47,8 +58,9 @@ Status BezierCorridorTrajectoryFormulation::BuildQp(const FormulationInput& inpu
     *message = "bezier_corridor needs a corridor";
     return Status::kInvalidInput;
   }
+  Corridor storage;
   const BezierCorridorInput qp_input =
-      MakeBezierCorridorInput(Pieces(input).corridor, input.start, input.goal, durations,
+      MakeBezierCorridorInput(QpCorridor(input, &storage), input.start, input.goal, durations,
                               input.limits, options_.formulation);
   BezierCorridorFormulation formulation;
   return formulation.Build(qp_input, problem, message);
@@ -57,7 +69,8 @@ Status BezierCorridorTrajectoryFormulation::BuildQp(const FormulationInput& inpu
 void BezierCorridorTrajectoryFormulation::PrepareVerification(
     const FormulationInput& input, TrajectoryVerificationInput* verification,
     VerificationTolerances* tolerances) const {
-  for (const Eigen::AlignedBox2d& box : Pieces(input).corridor.boxes) {
+  Corridor storage;
+  for (const Eigen::AlignedBox2d& box : QpCorridor(input, &storage).boxes) {
     verification->boxes.push_back(AxisAlignedBox{box.min(), box.max()});
   }
   const BezierCorridorOptions& f = options_.formulation;
@@ -73,8 +86,9 @@ TrajectoryVerificationReport BezierCorridorTrajectoryFormulation::Verify(
 FormulationResult BezierCorridorTrajectoryFormulation::DoOptimize(
     const FormulationInput& input, const std::vector<double>& durations,
     const QpSolver& solver, const QpSettings& settings) const {
+  Corridor storage;
   const CorridorTrajectoryResult o = CorridorTrajectoryOptimizer(solver, settings, options_)
-                                         .Optimize(Pieces(input).corridor, input.start,
+                                         .Optimize(QpCorridor(input, &storage), input.start,
                                                    input.goal, durations, input.limits);
   FormulationResult r;
   r.status = o.status;

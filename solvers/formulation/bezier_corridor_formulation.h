@@ -41,8 +41,13 @@ class BezierCorridorTrajectoryFormulation : public TrajectoryFormulation {
                                const QpSettings& settings) const override;
 
  private:
-  // The corridor the QP sees: the input's, with box j repeated per piece.
+  // max_piece_length asks for pieces (else one segment per box, the paper).
+  bool SplitsBoxes() const;
+  // The input's corridor with box j repeated per piece, and the pieces' end points.
   CorridorPieces Pieces(const FormulationInput& input) const;
+  // The corridor the QP sees: the input's itself without pieces (no copy on every solve), else
+  // Pieces(input).corridor kept in *storage.
+  const Corridor& QpCorridor(const FormulationInput& input, Corridor* storage) const;
 
   CorridorTrajectoryOptimizerOptions options_;
 };
